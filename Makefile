@@ -1,0 +1,163 @@
+# turf: one Makefile for everything (GNU make). See README.md.
+#
+#   make               host build: libturf.a (core), libturf_ref.a (reference), the turf CLI
+#   make test          check-core, the cycle counter's self-test, then GoogleTest on the
+#                      host and under qemu-user for mipsel and mips; ends "N passed, M failed"
+#   make check-core    core purity: no heap, libm, libgcc helpers, FPU, constructors, globals
+#   make bench         Google Benchmark on the host and, under qemu, for mipsel
+#   make cycles        the cycle counter's self-test and the VR4300 cycle report
+#   make demo          the main job (for now: the numerics accuracy table)
+#   make numerics-table  the markdown table of docs/numerics.md (errors and cycles)
+#
+# Out-of-tree builds in build/host, build/mipsel, build/mips; incremental
+# (dependency files from -MMD). Cross tools are installed on first use by
+# toolchain/setup.
+
+.DEFAULT_GOAL := all
+SHELL := /bin/bash
+ARCHS := host mipsel mips
+include toolchain/host.mk toolchain/mipsel.mk toolchain/mips.mk
+
+GTEST_DIR := /usr/src/googletest/googletest
+CXXSTD := -std=c++17
+WARNINGS := -Wall -Wextra -Wconversion -Wshadow -Wdouble-promotion -Werror
+# The embedded core: integers only, no exceptions, no RTTI, no unwind tables.
+CORE_CXXFLAGS := $(CXXSTD) -O2 $(WARNINGS) -fno-exceptions -fno-rtti \
+  -fno-asynchronous-unwind-tables -fno-threadsafe-statics -Iinclude
+# Everything else (reference, tests, CLI, benchmarks): the standard library allowed.
+SIDE_CXXFLAGS := $(CXXSTD) -O2 $(WARNINGS) -Iinclude -Isrc -isystem $(GTEST_DIR)/include
+GTEST_CXXFLAGS := $(CXXSTD) -O2 -isystem $(GTEST_DIR)/include -I$(GTEST_DIR)
+
+CORE_SRC := $(sort $(wildcard src/core/*.cpp))
+REF_SRC := $(sort $(wildcard src/reference/*.cpp))
+TEST_SRC := $(sort $(wildcard tests/*.cpp))
+CLI_SRC := $(sort $(wildcard src/cli/*.cpp))
+BENCH_SRC := $(sort $(wildcard bench/bench_*.cpp))
+PURITY_SRC := $(sort $(wildcard tests/purity/*.cpp))
+
+objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
+# Order-only prerequisite that installs what an arch needs (toolchain/setup).
+setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
+
+.PHONY: all test check-core bench cycles cycles-selftest demo numerics-table clean \
+  setup-gtest setup-cross setup-bench
+all: build/host/libturf.a build/host/libturf_ref.a build/host/turf
+
+setup-gtest:
+	@toolchain/setup gtest
+setup-cross: | setup-gtest
+	@toolchain/setup cross
+setup-bench: | setup-cross
+	@toolchain/setup bench
+
+# ------------------------------------------------------------ per-arch rules
+# Objects depend on the files that set their flags, so a flag change rebuilds.
+$(foreach a,$(ARCHS),$(eval FLAG_FILES_$(a) := Makefile toolchain/$(a).mk $(if $(filter-out host,$(a)),toolchain/mips-family.mk)))
+
+define arch_rules
+build/$(1)/src/core/%.o: src/core/%.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
+	@mkdir -p $$(@D)
+	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(CORE_CXXFLAGS) $$(CORE_FLAGS_$(1)) -MMD -MP -c $$< -o $$@
+
+build/$(1)/tests/purity/%.o: tests/purity/%.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
+	@mkdir -p $$(@D)
+	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(CORE_CXXFLAGS) $$(CORE_FLAGS_$(1)) -c $$< -o $$@
+
+build/$(1)/%.o: %.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
+	@mkdir -p $$(@D)
+	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(SIDE_CXXFLAGS) -MMD -MP -c $$< -o $$@
+
+build/$(1)/libturf.a: $(call objs,$(1),$(CORE_SRC))
+	@rm -f $$@
+	$$(AR_$(1)) rcs $$@ $$^
+
+build/$(1)/libturf_ref.a: $(call objs,$(1),$(REF_SRC))
+	@rm -f $$@
+	$$(AR_$(1)) rcs $$@ $$^
+
+build/$(1)/gtest/%.o: $(GTEST_DIR)/src/%.cc $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
+	@mkdir -p $$(@D)
+	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $(GTEST_CXXFLAGS) -c $$< -o $$@
+
+build/$(1)/turf_tests: $(call objs,$(1),$(TEST_SRC)) build/$(1)/libturf_ref.a build/$(1)/libturf.a \
+    build/$(1)/gtest/gtest-all.o build/$(1)/gtest/gtest_main.o
+	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) -o $$@ $$^ $$(LDFLAGS_$(1)) -pthread
+
+-include $(patsubst %.o,%.d,$(call objs,$(1),$(CORE_SRC) $(REF_SRC) $(TEST_SRC) $(CLI_SRC) $(BENCH_SRC)))
+endef
+$(foreach a,$(ARCHS),$(eval $(call arch_rules,$(a))))
+
+# ------------------------------------------------------------ host tools
+build/host/turf: $(call objs,host,$(CLI_SRC)) build/host/libturf_ref.a build/host/libturf.a
+	$(CXX_host) -o $@ $^
+
+build/host/cyclecount: toolchain/cyclecount.cpp
+	@mkdir -p $(@D)
+	$(CXX_host) $(CXXSTD) -O2 $(WARNINGS) -o $@ $<
+
+# ------------------------------------------------------------ tests
+PURITY_OBJS := $(call objs,mipsel,$(PURITY_SRC))
+CHECK_CORE = toolchain/check-core $(call objs,mipsel,$(CORE_SRC)) && toolchain/check-core-selftest $(PURITY_OBJS)
+CYCLES_SELFTEST = toolchain/selftest/run build/mipsel/selftest/cycles_selftest
+
+# Everything is built first (in parallel with -j), then the checks run in order.
+test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftest build/host/cyclecount \
+    $(foreach a,$(ARCHS),build/$(a)/turf_tests)
+	@$(CHECK_CORE)
+	@$(CYCLES_SELFTEST)
+	@toolchain/run-tests $(foreach a,$(ARCHS),$(a) build/$(a)/turf_tests)
+
+check-core: build/mipsel/libturf.a $(PURITY_OBJS)
+	@$(CHECK_CORE)
+
+# ------------------------------------------------------------ cycles
+build/mipsel/selftest/cycles_selftest: toolchain/selftest/loops.S toolchain/selftest/main.c | setup-cross
+	@mkdir -p $(@D)
+	mipsel-linux-gnu-gcc $(TARGET_FLAGS_mipsel) $(CORE_FLAGS_mipsel) -O2 -o $@ $^ $(LDFLAGS_mipsel)
+
+cycles-selftest: build/mipsel/selftest/cycles_selftest build/host/cyclecount
+	@$(CYCLES_SELFTEST)
+
+build/mipsel/cycle_harness: build/mipsel/bench/cycle_harness.o build/mipsel/libturf.a
+	$(CXX_mipsel) $(TARGET_FLAGS_mipsel) -o $@ $^ $(LDFLAGS_mipsel)
+
+# FUNCTION:STRIDE: each numerics function over its test grid (isqrt32's has
+# 1.5 M points: every 8th is enough for a median of a near-constant cost).
+NUMERICS_CYCLES := sin_q30:1 cos_q30:1 sincos_q30:1 atan2_angle:1 isqrt32:8 exp_neg_q30:1 \
+  udiv64_32:1 div_round:1
+# $(call numerics_cycles,EXTRA_ARGS): one counter run per function.
+numerics_cycles = for fs in $(NUMERICS_CYCLES); do \
+  toolchain/cycles $(1) --function turf::$${fs%%:*} -- build/mipsel/cycle_harness $${fs%%:*} $${fs\#\#*:} || exit 1; done
+
+cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount
+	@echo "== VR4300 cycles per call of the numerics, each over its test grid (build/mipsel/cycle_harness)"
+	@$(call numerics_cycles,)
+
+numerics-table: build/host/turf build/mipsel/cycle_harness build/host/cyclecount
+	@$(call numerics_cycles,--format tsv) > build/numerics-cycles.tsv
+	@build/host/turf numerics --markdown --cycles build/numerics-cycles.tsv
+
+# ------------------------------------------------------------ benchmarks
+build/host/turf_bench: $(call objs,host,$(BENCH_SRC)) build/host/libturf.a
+	$(CXX_host) -o $@ $^ -lbenchmark -pthread
+
+# Debian ships Google Benchmark for mipsel as a shared library only (multiarch),
+# so this one program is dynamic; -no-pie because the core is not PIC.
+build/mipsel/turf_bench: $(call objs,mipsel,$(BENCH_SRC)) build/mipsel/libturf.a | setup-bench
+	$(CXX_mipsel) $(TARGET_FLAGS_mipsel) -no-pie -o $@ $^ -L/usr/lib/mipsel-linux-gnu \
+	  -Wl,-rpath-link,/usr/lib/mipsel-linux-gnu -Wl,--no-warn-mismatch -lbenchmark -pthread
+
+$(foreach a,host mipsel,$(call objs,$(a),$(BENCH_SRC))): | setup-bench
+
+bench: build/host/turf_bench build/mipsel/turf_bench
+	@echo "== host"
+	@build/host/turf_bench
+	@echo "== mipsel (qemu-user: host time of an emulation, only relative figures mean anything)"
+	@toolchain/qemu-run mipsel build/mipsel/turf_bench
+
+# ------------------------------------------------------------ main job
+demo: build/host/turf
+	@build/host/turf numerics
+
+clean:
+	rm -rf build

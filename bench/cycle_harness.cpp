@@ -1,0 +1,80 @@
+// cycle_harness FUNCTION [STRIDE]: calls one core function over its test grid
+// (every STRIDE-th point, default 1), for toolchain/cycles to count under
+// qemu-mipsel. Does nothing else between the calls, so every measured call is
+// the function alone (with what it calls itself). Built static for mipsel.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "reference/numerics_grid.hpp"
+#include "turf/numerics.hpp"
+
+namespace {
+
+volatile std::int32_t g_sink;  // keeps the results alive
+
+using namespace turf;
+
+// What `num / den` on 64-bit operands compiles to on the target: a call of
+// libgcc's __udivdi3 (the baseline udiv64_32 replaces).
+__attribute__((noinline)) std::uint32_t libgcc_udiv64(std::uint64_t num, std::uint64_t den) {
+  return static_cast<std::uint32_t>(num / den);
+}
+
+void run(const char* name, std::uint32_t stride) {
+  if (std::strcmp(name, "sin_q30") == 0) {
+    for (std::uint32_t i = 0; i < grid::kAnglePoints; i += stride) g_sink = sin_q30(grid::angle_point(i));
+  } else if (std::strcmp(name, "cos_q30") == 0) {
+    for (std::uint32_t i = 0; i < grid::kAnglePoints; i += stride) g_sink = cos_q30(grid::angle_point(i));
+  } else if (std::strcmp(name, "sincos_q30") == 0) {
+    for (std::uint32_t i = 0; i < grid::kAnglePoints; i += stride) g_sink = sincos_q30(grid::angle_point(i)).sin;
+  } else if (std::strcmp(name, "atan2_angle") == 0) {
+    for (std::uint32_t i = 0; i < grid::kVectorPoints; i += stride) {
+      const grid::Vector v = grid::vector_point(i);
+      Angle a{0};
+      g_sink = static_cast<std::int32_t>(atan2_angle(v.y, v.x, &a)) + static_cast<std::int32_t>(a.bam);
+    }
+  } else if (std::strcmp(name, "isqrt32") == 0) {
+    for (std::uint32_t i = 0; i < grid::kSqrtPoints; i += stride) {
+      g_sink = static_cast<std::int32_t>(isqrt32(grid::sqrt_point(i)));
+    }
+  } else if (std::strcmp(name, "exp_neg_q30") == 0) {
+    for (std::uint32_t i = 0; i < grid::kExpPoints; i += stride) g_sink = exp_neg_q30(grid::exp_point(i));
+  } else if (std::strcmp(name, "udiv64_32") == 0) {
+    for (std::uint32_t i = 0; i < grid::kDivPoints; i += stride) {
+      const grid::Division d = grid::division_point(i);
+      std::uint32_t q = 0, r = 0;
+      g_sink = static_cast<std::int32_t>(udiv64_32(d.num, d.den, &q, &r)) + static_cast<std::int32_t>(q + r);
+    }
+  } else if (std::strcmp(name, "libgcc_udiv64") == 0) {
+    for (std::uint32_t i = 0; i < grid::kDivPoints; i += stride) {
+      const grid::Division d = grid::division_point(i);
+      g_sink = static_cast<std::int32_t>(libgcc_udiv64(d.num, d.den));
+    }
+  } else if (std::strcmp(name, "div_round") == 0) {
+    for (std::uint32_t i = 0; i < grid::kDivPoints; i += stride) {
+      const grid::RoundedDivision d = grid::rounded_division_point(i);
+      std::int32_t v = 0;
+      g_sink = static_cast<std::int32_t>(div_round(d.num, d.den, d.frac_bits, &v)) + v;
+    }
+  } else {
+    std::fprintf(stderr, "cycle_harness: unknown function '%s'\n", name);
+    std::exit(2);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || argc > 3) {
+    std::fprintf(stderr, "usage: cycle_harness FUNCTION [STRIDE]\n");
+    return 2;
+  }
+  const long stride = argc == 3 ? std::strtol(argv[2], nullptr, 10) : 1;
+  if (stride < 1) {
+    std::fprintf(stderr, "cycle_harness: STRIDE must be >= 1\n");
+    return 2;
+  }
+  run(argv[1], static_cast<std::uint32_t>(stride));
+  return 0;
+}

@@ -1,0 +1,14 @@
+// The turf command line: one function per subcommand, dispatched by main.cpp.
+#ifndef TURF_CLI_COMMANDS_HPP
+#define TURF_CLI_COMMANDS_HPP
+
+namespace turf {
+namespace cli {
+
+// argv[0] is the subcommand's name; returns the process exit status.
+int numerics_command(int argc, char** argv);
+
+}  // namespace cli
+}  // namespace turf
+
+#endif  // TURF_CLI_COMMANDS_HPP

@@ -1,0 +1,36 @@
+// turf: the command-line tool. `turf help` lists the subcommands.
+#include <cstdio>
+#include <cstring>
+
+#include "cli/commands.hpp"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(int argc, char** argv);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"numerics", turf::cli::numerics_command,
+     "accuracy of the integer numerics against libm [--markdown] [--cycles TSV]"},
+};
+
+int usage(std::FILE* out) {
+  std::fprintf(out, "usage: turf COMMAND [ARGS]\n\ncommands:\n");
+  for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+  return out == stdout ? 0 : 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage(stderr);
+  if (std::strcmp(argv[1], "help") == 0 || std::strcmp(argv[1], "--help") == 0) return usage(stdout);
+  for (const Command& c : kCommands) {
+    if (std::strcmp(argv[1], c.name) == 0) return c.run(argc - 1, argv + 1);
+  }
+  std::fprintf(stderr, "turf: unknown command '%s'\n", argv[1]);
+  return usage(stderr);
+}
