@@ -91,8 +91,8 @@ std::uint64_t digest_tables() {
 }
 
 const Golden kGolden[] = {
-    {"sincos_q30", digest_sincos, 0x478aaf2e19dd45d8ull},
-    {"atan2_angle", digest_atan2, 0x335b4a6f5df7d74bull},
+    {"sincos_q30", digest_sincos, 0x349031de6cbc5fa4ull},
+    {"atan2_angle", digest_atan2, 0x6f581003c23bf1f7ull},
     {"isqrt32", digest_isqrt, 0x94b84877076b8bc4ull},
     {"exp_neg_q30", digest_exp, 0x343645cc10681431ull},
     {"div_round", digest_division, 0x69a06fc93ebdeb13ull},

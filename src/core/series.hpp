@@ -95,6 +95,30 @@ constexpr q30 horner_q30(const Coefficients<N>& p, std::int32_t w_q32) noexcept 
   }
 }
 
+// The same for an alternating series (c[0] > 0, signs alternating, every
+// partial Horner sum positive, as for sin and cos on one octant):
+//   p(w) = |c0| - w (|c1| - w (|c2| - ...)),
+// all in unsigned arithmetic with w in q32 (0 <= w < 1). Unsigned MULTU keeps
+// GCC from the two-multiply signed-by-unsigned expansion it picks for a
+// signed accumulator times a provably non-negative w.
+template <int N, int K = 0>
+constexpr std::uint32_t horner_alternating_q30(const Coefficients<N>& p, std::uint32_t w_q32) noexcept {
+  const auto magnitude = static_cast<std::uint32_t>(p.c[K] < 0 ? -p.c[K] : p.c[K]);
+  if constexpr (K == N - 1) {
+    return magnitude;
+  } else {
+    return magnitude - mul_hi_u(horner_alternating_q30<N, K + 1>(p, w_q32), w_q32);
+  }
+}
+
+template <int N>
+constexpr bool alternates_from_positive(const Coefficients<N>& p) {
+  for (int k = 0; k < N; ++k) {
+    if ((p.c[k] > 0) != (k % 2 == 0)) return false;
+  }
+  return true;
+}
+
 }  // namespace series
 }  // namespace turf
 

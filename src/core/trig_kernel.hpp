@@ -26,11 +26,13 @@ namespace trig {
 constexpr auto kSin = series::taylor<6>(series::kOneQ62, series::kPiOver2Q62, 1, 2, true);
 constexpr auto kCos = series::taylor<6>(series::kOneQ62, series::kPiOver2Q62, 0, 2, true);
 static_assert(kCos.c[0] == kQ30One, "cos(0) must be exactly 1");
+static_assert(series::alternates_from_positive(kSin) && series::alternates_from_positive(kCos),
+              "evaluated as alternating series");
 
 struct Octant {
   std::uint32_t index;  // 0..7, counter-clockwise from 0 deg
   std::uint32_t u;      // angle inside the octant in quarter turns, q32, [0, 2^31]
-  std::int32_t w;       // u^2 in q32, [0, 2^30]
+  std::uint32_t w;      // u^2 in q32, [0, 2^30]
 };
 
 constexpr Octant reduce(Angle a) noexcept {
@@ -38,15 +40,17 @@ constexpr Octant reduce(Angle a) noexcept {
   std::uint32_t r = a.bam & 0x1FFFFFFFu;
   if (index & 1u) r = 0x20000000u - r;  // odd octants measure from their far end
   const std::uint32_t u = r << 2;
-  return Octant{index, u, static_cast<std::int32_t>(series::mul_hi_u(u, u))};
+  return Octant{index, u, series::mul_hi_u(u, u)};
 }
 
-// sin's polynomial is positive (S0 = pi/2 dominates), so the last factor u,
-// which may be exactly 1/2 = 2^31, is applied with an unsigned multiply.
+// Both polynomials are alternating series with positive partial sums, so
+// they are evaluated unsigned; u, which may be exactly 1/2 = 2^31, too.
 constexpr q30 sin_octant(const Octant& o) noexcept {
-  return static_cast<q30>(series::mul_hi_u(static_cast<std::uint32_t>(series::horner_q30(kSin, o.w)), o.u));
+  return static_cast<q30>(series::mul_hi_u(series::horner_alternating_q30(kSin, o.w), o.u));
 }
-constexpr q30 cos_octant(const Octant& o) noexcept { return series::horner_q30(kCos, o.w); }
+constexpr q30 cos_octant(const Octant& o) noexcept {
+  return static_cast<q30>(series::horner_alternating_q30(kCos, o.w));
+}
 
 // Octants 1, 2, 5, 6 exchange sin and cos; sin is negative in octants 4-7,
 // cos in octants 2-5.
