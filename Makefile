@@ -123,8 +123,8 @@ build/mipsel/cycle_harness: build/mipsel/bench/cycle_harness.o build/mipsel/libt
 
 # FUNCTION:STRIDE: each numerics function over its test grid (isqrt32's has
 # 1.5 M points: every 8th is enough for a median of a near-constant cost).
-NUMERICS_CYCLES := sin_q30:1 cos_q30:1 sincos_q30:1 atan2_angle:1 isqrt32:8 exp_neg_q30:1 \
-  udiv64_32:1 div_round:1
+NUMERICS_CYCLES := sin_q30:1 cos_q30:1 sincos_q30:1 atan2_angle:1 isqrt32:8 isqrt64:1 \
+  exp_neg_q30:1 udiv64_32:1 div64_round:1 div_round:1
 # $(call numerics_cycles,EXTRA_ARGS): one counter run per function.
 numerics_cycles = for fs in $(NUMERICS_CYCLES); do \
   toolchain/cycles $(1) --function turf::$${fs%%:*} -- build/mipsel/cycle_harness $${fs%%:*} $${fs\#\#*:} || exit 1; done

@@ -38,6 +38,10 @@ void run(const char* name, std::uint32_t stride) {
     for (std::uint32_t i = 0; i < grid::kSqrtPoints; i += stride) {
       g_sink = static_cast<std::int32_t>(isqrt32(grid::sqrt_point(i)));
     }
+  } else if (std::strcmp(name, "isqrt64") == 0) {
+    for (std::uint32_t i = 0; i < grid::kSqrt64Points; i += stride) {
+      g_sink = static_cast<std::int32_t>(isqrt64(grid::sqrt64_point(i)));
+    }
   } else if (std::strcmp(name, "exp_neg_q30") == 0) {
     for (std::uint32_t i = 0; i < grid::kExpPoints; i += stride) g_sink = exp_neg_q30(grid::exp_point(i));
   } else if (std::strcmp(name, "udiv64_32") == 0) {
@@ -50,6 +54,12 @@ void run(const char* name, std::uint32_t stride) {
     for (std::uint32_t i = 0; i < grid::kDivPoints; i += stride) {
       const grid::Division d = grid::division_point(i);
       g_sink = static_cast<std::int32_t>(libgcc_udiv64(d.num, d.den));
+    }
+  } else if (std::strcmp(name, "div64_round") == 0) {
+    for (std::uint32_t i = 0; i < grid::kDivPoints; i += stride) {
+      const grid::WideDivision d = grid::wide_division_point(i);
+      std::int32_t v = 0;
+      g_sink = static_cast<std::int32_t>(div64_round(d.num, d.den, &v)) + v;
     }
   } else if (std::strcmp(name, "div_round") == 0) {
     for (std::uint32_t i = 0; i < grid::kDivPoints; i += stride) {

@@ -64,6 +64,12 @@ std::uint64_t digest_isqrt() {
   return d.h;
 }
 
+std::uint64_t digest_isqrt64() {
+  Digest d;
+  for (std::uint32_t i = 0; i < grid::kSqrt64Points; ++i) d.add(isqrt64(grid::sqrt64_point(i)));
+  return d.h;
+}
+
 std::uint64_t digest_exp() {
   Digest d;
   for (std::uint32_t i = 0; i < grid::kExpPoints; ++i) d.add(exp_neg_q30(grid::exp_point(i)));
@@ -94,6 +100,7 @@ const Golden kGolden[] = {
     {"sincos_q30", digest_sincos, 0x349031de6cbc5fa4ull},
     {"atan2_angle", digest_atan2, 0x6f581003c23bf1f7ull},
     {"isqrt32", digest_isqrt, 0x94b84877076b8bc4ull},
+    {"isqrt64", digest_isqrt64, 0x28199b62a38398faull},
     {"exp_neg_q30", digest_exp, 0x343645cc10681431ull},
     {"div_round", digest_division, 0x69a06fc93ebdeb13ull},
     {"kHoughTrig", digest_tables, 0x67ccafcc9e2d799aull},

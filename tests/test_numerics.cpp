@@ -30,8 +30,10 @@ TEST(Numerics, CosMatchesLibm) { expect_accurate(ref::cos_accuracy()); }
 TEST(Numerics, SincosMatchesLibmAndSinCos) { expect_accurate(ref::sincos_accuracy()); }
 TEST(Numerics, Atan2MatchesLibm) { expect_accurate(ref::atan2_accuracy()); }
 TEST(Numerics, Isqrt32IsExactFloor) { expect_accurate(ref::isqrt32_accuracy()); }
+TEST(Numerics, Isqrt64IsExactFloor) { expect_accurate(ref::isqrt64_accuracy()); }
 TEST(Numerics, ExpNegMatchesLibm) { expect_accurate(ref::exp_neg_accuracy()); }
 TEST(Numerics, Udiv64By32IsExact) { expect_accurate(ref::udiv64_32_accuracy()); }
+TEST(Numerics, Div64RoundIsExactlyRounded) { expect_accurate(ref::div64_round_accuracy()); }
 TEST(Numerics, DivRoundIsExactlyRounded) { expect_accurate(ref::div_round_accuracy()); }
 
 // ---- sin / cos: exact identities of the octant reduction
@@ -118,6 +120,14 @@ TEST(Isqrt32, RangeEnds) {
   EXPECT_EQ(isqrt32(0xFFFE0000u), 65534u);
 }
 
+TEST(Isqrt64, RangeEnds) {
+  EXPECT_EQ(isqrt64(0), 0u);
+  EXPECT_EQ(isqrt64(~std::uint64_t{0}), 0xFFFFFFFFu);
+  EXPECT_EQ(isqrt64(0xFFFFFFFE00000001ull), 0xFFFFFFFFu);  // (2^32 - 1)^2
+  EXPECT_EQ(isqrt64(0xFFFFFFFE00000000ull), 0xFFFFFFFEu);
+  EXPECT_EQ(isqrt64(std::uint64_t{1} << 60), 1u << 30);  // sqrt(1.0) in q30
+}
+
 // ---- exp(-x)
 
 TEST(ExpNeg, EndsOfTheRange) {
@@ -175,6 +185,23 @@ TEST(DivRound, TiesGoTowardPlusInfinity) {
   EXPECT_EQ(v, -1);
   ASSERT_EQ(div_round(1, 3, 30, &v), Status::ok);
   EXPECT_EQ(v, 357913941);  // round(2^30 / 3)
+}
+
+TEST(Div64Round, RangeEndsAndStatuses) {
+  std::int32_t v = 42;
+  ASSERT_EQ(div64_round(INT64_MIN / 2, INT32_MIN, &v), Status::ok);
+  EXPECT_EQ(v, 1 << 30);
+  ASSERT_EQ(div64_round(-3, 2, &v), Status::ok);
+  EXPECT_EQ(v, -1);
+  v = 42;
+  EXPECT_EQ(div64_round(INT64_MIN, 1, &v), Status::overflow);
+  EXPECT_EQ(div64_round(INT64_MAX, -1, &v), Status::overflow);
+  EXPECT_EQ(div64_round(std::int64_t{1} << 31, 1, &v), Status::overflow);
+  EXPECT_EQ(div64_round(1, 0, &v), Status::division_by_zero);
+  EXPECT_EQ(div64_round(1, 1, nullptr), Status::invalid_argument);
+  EXPECT_EQ(v, 42);
+  ASSERT_EQ(div64_round(-(std::int64_t{1} << 31), 1, &v), Status::ok);
+  EXPECT_EQ(v, INT32_MIN);
 }
 
 TEST(DivRound, RangeEndsAndStatuses) {

@@ -37,6 +37,10 @@ Status atan2_angle(std::int32_t y, std::int32_t x, Angle* out) noexcept;
 // floor(sqrt(n)) exactly, for every 32-bit n.
 std::uint32_t isqrt32(std::uint32_t n) noexcept;
 
+// floor(sqrt(n)) exactly, for every 64-bit n (the root fits 32 bits). E.g.
+// isqrt64(uint64(v_q30) << 30) is sqrt(v) in q30, truncated.
+std::uint32_t isqrt64(std::uint64_t n) noexcept;
+
 // exp(-x) in q30 for x >= 0 in uq16 (x = x_uq16 / 65536, up to 65536);
 // |error| < 2^-28. Underflows to 0 for x > 21.5 (exp(-x) < 2^-31).
 q30 exp_neg_q30(uq16 x) noexcept;
@@ -49,6 +53,12 @@ q30 exp_neg_q30(uq16 x) noexcept;
 // invalid_argument (quot == nullptr).
 Status udiv64_32(std::uint64_t num, std::uint32_t den, std::uint32_t* quot,
                  std::uint32_t* rem) noexcept;
+
+// round(num / den) in int32, rounded to nearest, ties toward +infinity, for a
+// 64-bit numerator, without 64-bit division (udiv64_32 on the magnitudes).
+// Statuses: division_by_zero, overflow (result outside int32),
+// invalid_argument (out == nullptr).
+Status div64_round(std::int64_t num, std::int32_t den, std::int32_t* out) noexcept;
 
 // round(num * 2^frac_bits / den) in int32, rounded to nearest, ties toward
 // +infinity (the library's rule, fixed.hpp); 0 <= frac_bits <= 31.

@@ -5,23 +5,9 @@
 namespace turf {
 
 Status div_round(std::int32_t num, std::int32_t den, int frac_bits, std::int32_t* out) noexcept {
-  if (out == nullptr || frac_bits < 0 || frac_bits > 31) return Status::invalid_argument;
-  if (den == 0) return Status::division_by_zero;
-  const std::uint32_t d = abs_u32(den);
-  std::uint32_t q = 0;
-  std::uint32_t r = 0;
-  const Status s = udiv64_32(std::uint64_t{abs_u32(num)} << frac_bits, d, &q, &r);
-  if (s != Status::ok) return s;
-  // floor(v + 1/2) of v = +-(q + r/d): a positive value rounds up from the
-  // half (2r >= d), a negative one only beyond it (2r > d).
-  const bool negative = (num < 0) != (den < 0);
-  const bool up = negative ? r > d - r : r >= d - r;
-  const std::uint32_t limit = negative ? 0x80000000u : 0x7FFFFFFFu;
-  if (q > limit - (up ? 1u : 0u)) return Status::overflow;
-  if (up) ++q;
-  // -q for q in [1, 2^31] written without a signed overflow.
-  *out = !negative || q == 0 ? static_cast<std::int32_t>(q) : -static_cast<std::int32_t>(q - 1u) - 1;
-  return Status::ok;
+  if (frac_bits < 0 || frac_bits > 31) return Status::invalid_argument;
+  // |num| * 2^frac_bits <= 2^62: exact in 64 bits.
+  return div64_round(std::int64_t{num} * (std::int64_t{1} << frac_bits), den, out);
 }
 
 }  // namespace turf

@@ -113,6 +113,19 @@ Accuracy isqrt32_accuracy() {
   return make("isqrt32", "integer", w, 0.0, 0.0);
 }
 
+Accuracy isqrt64_accuracy() {
+  Worst w;
+  for (std::uint32_t i = 0; i < grid::kSqrt64Points; ++i) {
+    const std::uint64_t n = grid::sqrt64_point(i);
+    const std::uint64_t r = isqrt64(n);
+    // r^2 <= n < (r + 1)^2, exactly; (r + 1)^2 = 2^64 when r = 2^32 - 1.
+    const bool exact = r * r <= n && (r == 0xFFFFFFFFu || (r + 1) * (r + 1) > n);
+    if (!exact) ++w.mismatches;
+    w.see(exact ? 0.0 : 1.0, [&] { return format("n %llu", static_cast<unsigned long long>(n)); });
+  }
+  return make("isqrt64", "integer", w, 0.0, 0.0);
+}
+
 Accuracy exp_neg_accuracy() {
   Worst w;
   for (std::uint32_t i = 0; i < grid::kExpPoints; ++i) {
@@ -162,6 +175,33 @@ Accuracy div_round_accuracy() {
   return make("div_round", "integer", w, 0.0, 0.0);
 }
 
+Accuracy div64_round_accuracy() {
+  Worst w;
+  for (std::uint32_t i = 0; i < grid::kDivPoints; ++i) {
+    const grid::WideDivision d = grid::wide_division_point(i);
+    std::int32_t got = 0;
+    const Status s = div64_round(d.num, d.den, &got);
+    // The q with -1/2 <= num/den - q < 1/2, i.e. r = num - q den with
+    // -den <= 2r < den (den > 0) or den < 2r <= -den (den < 0); all exact.
+    const auto rounds_to = [&](std::int64_t q) {
+      const std::int64_t r2 = 2 * (d.num - q * d.den);
+      return d.den > 0 ? (-d.den <= r2 && r2 < d.den) : (d.den < r2 && r2 <= -d.den);
+    };
+    const std::int64_t q0 = d.num / d.den;
+    std::int64_t want = q0;
+    for (std::int64_t q = q0 - 1; q <= q0 + 1; ++q) {
+      if (rounds_to(q)) want = q;
+    }
+    const bool fits = want >= INT32_MIN && want <= INT32_MAX;
+    const bool exact = fits ? (s == Status::ok && got == want) : s == Status::overflow;
+    if (!exact) ++w.mismatches;
+    w.see(exact ? 0.0 : 1.0, [&] {
+      return format("num %lld, den %d", static_cast<long long>(d.num), static_cast<int>(d.den));
+    });
+  }
+  return make("div64_round", "integer", w, 0.0, 0.0);
+}
+
 Accuracy hough_table_accuracy() {
   Worst w;
   for (int m = 0; m < kHoughAngles; ++m) {
@@ -176,9 +216,9 @@ Accuracy hough_table_accuracy() {
 }
 
 std::vector<Accuracy> numerics_accuracy() {
-  return {sin_accuracy(),      cos_accuracy(),       sincos_accuracy(),    atan2_accuracy(),
-          isqrt32_accuracy(),  exp_neg_accuracy(),   udiv64_32_accuracy(), div_round_accuracy(),
-          hough_table_accuracy()};
+  return {sin_accuracy(),       cos_accuracy(),       sincos_accuracy(),    atan2_accuracy(),
+          isqrt32_accuracy(),   isqrt64_accuracy(),   exp_neg_accuracy(),   udiv64_32_accuracy(),
+          div64_round_accuracy(), div_round_accuracy(), hough_table_accuracy()};
 }
 
 }  // namespace ref

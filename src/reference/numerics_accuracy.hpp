@@ -28,8 +28,10 @@ Accuracy cos_accuracy();
 Accuracy sincos_accuracy();  // also counts results that differ from sin_q30/cos_q30
 Accuracy atan2_accuracy();
 Accuracy isqrt32_accuracy();
+Accuracy isqrt64_accuracy();
 Accuracy exp_neg_accuracy();
 Accuracy udiv64_32_accuracy();
+Accuracy div64_round_accuracy();
 Accuracy div_round_accuracy();
 Accuracy hough_table_accuracy();
 

@@ -73,6 +73,22 @@ constexpr std::uint32_t sqrt_point(std::uint32_t i) noexcept {
   return scramble(scramble(i));
 }
 
+// ---- isqrt64: the range ends; k^2 - 1, k^2, k^2 + 1 for pseudo-random k of
+// every magnitude up to 2^32 - 1; pseudo-random n of every magnitude.
+constexpr std::uint32_t kSqrt64Points = 3 + 3 * (1u << 15) + (1u << 15);
+constexpr std::uint64_t sqrt64_point(std::uint32_t i) noexcept {
+  if (i < 3) return i == 2 ? ~std::uint64_t{0} : i;
+  i -= 3;
+  if (i < 3 * (1u << 15)) {
+    const std::uint32_t j = i / 3;
+    const std::uint64_t k = scramble(j) >> (j % 32);
+    return k * k + (i % 3) - 1u;
+  }
+  i -= 3 * (1u << 15);
+  const std::uint64_t n = (std::uint64_t{scramble(i)} << 32) | scramble(scramble(i));
+  return n >> (i % 64);
+}
+
 // ---- exp(-x): x from 0 to 16 in steps of 4/65536, then 4096 points beyond
 // 16 up to the largest argument (where the result underflows to 0).
 constexpr std::uint32_t kExpDense = 16 * 65536 / 4 + 1;
@@ -87,7 +103,7 @@ constexpr uq16 exp_point(std::uint32_t i) noexcept {
 constexpr uq16 kExpBoundedLimit = 16u * 65536u;  // the bound holds on [0, 16]
 
 // ---- udiv64_32 and div_round: pseudo-random operands of every magnitude.
-constexpr std::uint32_t kDivPoints = 1u << 16;
+constexpr std::uint32_t kDivPoints = 1u << 16;  // for all three division grids
 struct Division {
   std::uint64_t num;
   std::uint32_t den;
@@ -117,6 +133,25 @@ constexpr RoundedDivision rounded_division_point(std::uint32_t i) noexcept {
   if (b & 0x80000000u) den = -den;
   if (den == 0) den = (i % 2) ? 1 : -3;
   return RoundedDivision{num, den, frac_bits};
+}
+
+// div64_round: num = q0 * den + r0 with |r0| < |den|, so the exact result is
+// q0 - 1, q0 or q0 + 1; q0 of every magnitude, a few beyond int32 (overflow).
+struct WideDivision {
+  std::int64_t num;
+  std::int32_t den;
+};
+constexpr WideDivision wide_division_point(std::uint32_t i) noexcept {
+  const std::uint32_t a = scramble(i + 991u), b = scramble(a), c = scramble(b);
+  std::int64_t den = static_cast<std::int64_t>(b >> (b % 31)) + 1;  // 1 .. 2^32
+  if (den > INT32_MAX) den = INT32_MAX;
+  if (c & 1u) den = -den;
+  std::int64_t q0 = static_cast<std::int64_t>(a >> (c % 32 + 1));   // 0 .. 2^31
+  if (c & 2u) q0 = -q0;
+  if (i % 64 == 0) q0 *= 3;  // some quotients beyond int32
+  const std::int64_t span = den < 0 ? -den : den;
+  const std::int64_t r0 = static_cast<std::int64_t>(c % static_cast<std::uint32_t>(span)) * ((c & 4u) ? -1 : 1);
+  return WideDivision{q0 * den + r0, static_cast<std::int32_t>(den)};
 }
 
 }  // namespace grid
