@@ -189,8 +189,9 @@ TEST(DivRound, TiesGoTowardPlusInfinity) {
 
 TEST(Div64Round, RangeEndsAndStatuses) {
   std::int32_t v = 42;
-  ASSERT_EQ(div64_round(INT64_MIN / 2, INT32_MIN, &v), Status::ok);
+  ASSERT_EQ(div64_round(INT64_MIN / 4, INT32_MIN, &v), Status::ok);  // -2^61 / -2^31
   EXPECT_EQ(v, 1 << 30);
+  EXPECT_EQ(div64_round(INT64_MIN / 2, INT32_MIN, &v), Status::overflow);  // 2^31
   ASSERT_EQ(div64_round(-3, 2, &v), Status::ok);
   EXPECT_EQ(v, -1);
   v = 42;
