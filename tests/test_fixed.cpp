@@ -83,8 +83,20 @@ TEST(Angles, ToDegreesIsInTheThesisRange) {
 }
 
 TEST(Status, EveryCodeHasADistinctName) {
-  const Status all[] = {Status::ok, Status::division_by_zero, Status::overflow, Status::domain_error,
-                        Status::invalid_argument};
+  const Status all[] = {Status::ok,
+                        Status::division_by_zero,
+                        Status::overflow,
+                        Status::domain_error,
+                        Status::invalid_argument,
+                        Status::joint_out_of_range,
+                        Status::impossible_posture,
+                        Status::unknown_posture,
+                        Status::outside_image,
+                        Status::camera_below_ground,
+                        Status::ray_parallel,
+                        Status::behind_camera,
+                        Status::looking_backwards,
+                        Status::camera_vertical};
   for (Status a : all) {
     ASSERT_NE(status_name(a), nullptr);
     for (Status b : all) {
@@ -94,6 +106,7 @@ TEST(Status, EveryCodeHasADistinctName) {
     }
   }
   EXPECT_STREQ(status_name(Status::ok), "ok");
+  EXPECT_STREQ(status_name(Status::behind_camera), "behind_camera");
   EXPECT_STREQ(status_name(static_cast<Status>(200)), "unknown_status");
 }
 

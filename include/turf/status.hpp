@@ -14,6 +14,16 @@ enum class Status : std::uint8_t {
   overflow,          // the exact result does not fit the output format
   domain_error,      // the function is undefined there (e.g. atan2(0, 0))
   invalid_argument,  // an argument is outside its documented range
+  // camera geometry (camera.hpp)
+  joint_out_of_range,   // a head angle outside the robot's joint range
+  impossible_posture,   // leg heights no body can have: 1 - alpha^2 - beta^2 <= 0
+  unknown_posture,      // no posture of that name in the table
+  outside_image,        // an image point outside the image
+  camera_below_ground,  // the lens is at or below the field plane
+  ray_parallel,         // the pixel's ray is parallel to the field
+  behind_camera,        // the pixel's ray meets the field behind the lens
+  looking_backwards,    // the optical axis points backwards (t21 < 0): phi undefined
+  camera_vertical,      // the optical axis is vertical: phi undefined
 };
 
 // Stable lower-case name of a status ("ok", "division_by_zero", ...).

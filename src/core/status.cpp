@@ -9,6 +9,15 @@ const char* status_name(Status status) noexcept {
     case Status::overflow: return "overflow";
     case Status::domain_error: return "domain_error";
     case Status::invalid_argument: return "invalid_argument";
+    case Status::joint_out_of_range: return "joint_out_of_range";
+    case Status::impossible_posture: return "impossible_posture";
+    case Status::unknown_posture: return "unknown_posture";
+    case Status::outside_image: return "outside_image";
+    case Status::camera_below_ground: return "camera_below_ground";
+    case Status::ray_parallel: return "ray_parallel";
+    case Status::behind_camera: return "behind_camera";
+    case Status::looking_backwards: return "looking_backwards";
+    case Status::camera_vertical: return "camera_vertical";
   }
   return "unknown_status";
 }

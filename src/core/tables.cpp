@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "trig_kernel.hpp"
+#include "turf/camera.hpp"
 
 namespace turf {
 
@@ -30,5 +31,14 @@ constexpr HoughTrig make_hough_trig() {
 }  // namespace
 
 constexpr HoughTrig kHoughTrig = make_hough_trig();
+
+// Table 3.1 (mm, +-0.5 mm): the resting postures of the thesis's gait.
+constexpr Posture kThesisPostures[kThesisPostureCount] = {
+    {"forward1", {75 * kMmOne, 80 * kMmOne, 125 * kMmOne}},
+    {"forward2", {80 * kMmOne, 75 * kMmOne, 125 * kMmOne}},
+    {"backward1", {80 * kMmOne, 83 * kMmOne, 110 * kMmOne}},
+    {"backward2", {83 * kMmOne, 80 * kMmOne, 112 * kMmOne}},
+    {"turn1", {80 * kMmOne, 80 * kMmOne, 113 * kMmOne}},
+};
 
 }  // namespace turf

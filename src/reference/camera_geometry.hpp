@@ -1,0 +1,37 @@
+// The double-precision reference of the camera geometry (thesis ch. 3),
+// written straight from the equations: 4x4 homogeneous matrices multiplied
+// as printed, libm trigonometry, the printed acos form of phi. It shares the
+// declared data of the core (constants, posture table, statuses), no code.
+#ifndef TURF_REFERENCE_CAMERA_GEOMETRY_HPP
+#define TURF_REFERENCE_CAMERA_GEOMETRY_HPP
+
+#include "turf/camera.hpp"
+
+namespace turf {
+namespace ref {
+
+using Matrix4 = double[4][4];
+
+struct Transform {
+  double t[4][4];  // rTc, t[i][j] = t_(i+1)(j+1); lengths in mm
+};
+
+// The inputs exactly as the core sees them, in double.
+double radians(Angle a);
+double mm(mm_q4 v);
+double mm16(mm_q16 v);
+
+Status camera_transform(const RobotConstants& robot, const HeadAngles& head, const LegHeights& legs,
+                        Transform* out);
+
+// (x_px, y_px) in pixels to the field, mm. `camera` and `kind` give the model.
+Status ground_point(const Transform& transform, const CameraConstants& camera, CameraKind kind, double x_px,
+                    double y_px, double* x_mm, double* y_mm);
+
+// phi in degrees, (-180, 180].
+Status image_tilt(const Transform& transform, double* phi_deg);
+
+}  // namespace ref
+}  // namespace turf
+
+#endif  // TURF_REFERENCE_CAMERA_GEOMETRY_HPP
