@@ -1,13 +1,15 @@
 # turf: one Makefile for everything (GNU make). See README.md.
 #
 #   make               host build: libturf.a (core), libturf_ref.a (reference), the turf CLI
-#   make test          check-core, the cycle counter's self-test, then GoogleTest on the
-#                      host and under qemu-user for mipsel and mips; ends "N passed, M failed"
+#   make test          check-core, the cycle counter's self-test, the CLI's contract, then
+#                      GoogleTest on the host and under qemu-user for mipsel and mips;
+#                      ends "N passed, M failed"
 #   make check-core    core purity: no heap, libm, libgcc helpers, FPU, constructors, globals
 #   make bench         Google Benchmark on the host and, under qemu, for mipsel
 #   make cycles        the cycle counter's self-test and the VR4300 cycle report
 #   make demo          the main job (for now: the numerics accuracy table)
 #   make numerics-table  the markdown table of docs/numerics.md (errors and cycles)
+#   make plots         the figures of docs/geometry.md (thesis Fig. 5.1-5.3)
 #
 # Out-of-tree builds in build/host, build/mipsel, build/mips; incremental
 # (dependency files from -MMD). Cross tools are installed on first use by
@@ -39,8 +41,8 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 # Order-only prerequisite that installs what an arch needs (toolchain/setup).
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
-.PHONY: all test check-core bench cycles cycles-selftest demo numerics-table clean \
-  setup-gtest setup-cross setup-bench
+.PHONY: all test check-core bench cycles cycles-selftest demo numerics-table plots clean \
+  setup-gtest setup-cross setup-bench setup-plots
 all: build/host/libturf.a build/host/libturf_ref.a build/host/turf
 
 setup-gtest:
@@ -102,9 +104,10 @@ CYCLES_SELFTEST = toolchain/selftest/run build/mipsel/selftest/cycles_selftest
 
 # Everything is built first (in parallel with -j), then the checks run in order.
 test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftest build/host/cyclecount \
-    $(foreach a,$(ARCHS),build/$(a)/turf_tests)
+    build/host/turf $(foreach a,$(ARCHS),build/$(a)/turf_tests)
 	@$(CHECK_CORE)
 	@$(CYCLES_SELFTEST)
+	@tests/cli/run build/host/turf
 	@toolchain/run-tests $(foreach a,$(ARCHS),$(a) build/$(a)/turf_tests)
 
 check-core: build/mipsel/libturf.a $(PURITY_OBJS)
@@ -129,9 +132,15 @@ NUMERICS_CYCLES := sin_q30:1 cos_q30:1 sincos_q30:1 atan2_angle:1 isqrt32:8 isqr
 numerics_cycles = for fs in $(NUMERICS_CYCLES); do \
   toolchain/cycles $(1) --function turf::$${fs%%:*} -- build/mipsel/cycle_harness $${fs%%:*} $${fs\#\#*:} || exit 1; done
 
+GEOMETRY_FUNCTIONS := camera_transform ground_point image_tilt
+geometry_cycles = for f in $(GEOMETRY_FUNCTIONS); do \
+  toolchain/cycles $(1) --function turf::$$f -- build/mipsel/cycle_harness $$f || exit 1; done
+
 cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount
 	@echo "== VR4300 cycles per call of the numerics, each over its test grid (build/mipsel/cycle_harness)"
 	@$(call numerics_cycles,)
+	@echo "== VR4300 cycles per call of the camera geometry (thesis head-angle grid, Table 3.1 postures)"
+	@$(call geometry_cycles,)
 
 numerics-table: build/host/turf build/mipsel/cycle_harness build/host/cyclecount
 	@$(call numerics_cycles,--format tsv) > build/numerics-cycles.tsv
@@ -154,6 +163,17 @@ bench: build/host/turf_bench build/mipsel/turf_bench
 	@build/host/turf_bench
 	@echo "== mipsel (qemu-user: host time of an emulation, only relative figures mean anything)"
 	@toolchain/qemu-run mipsel build/mipsel/turf_bench
+
+# ------------------------------------------------------------ figures
+setup-plots:
+	@toolchain/setup plots
+
+# The thesis's error analysis (sec. 5.2) redrawn: docs/figures/fig5_*.png.
+plots: build/host/turf | setup-plots
+	@mkdir -p build/plots docs/figures
+	build/host/turf error-analysis --out-dir build/plots
+	gnuplot -e "dir='build/plots'; out='docs/figures'" docs/plots/error_analysis.gp
+	@build/host/turf error-analysis --ten-percent
 
 # ------------------------------------------------------------ main job
 demo: build/host/turf

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "reference/numerics_grid.hpp"
+#include "turf/camera.hpp"
 #include "turf/numerics.hpp"
 
 namespace {
@@ -21,7 +22,42 @@ __attribute__((noinline)) std::uint32_t libgcc_udiv64(std::uint64_t num, std::ui
   return static_cast<std::uint32_t>(num / den);
 }
 
+// The camera geometry over the thesis's head angle grid (tilt -35..15 step
+// 5, pan -60..60 step 15) and all five postures of Table 3.1: 495 transforms;
+// every pixel centre of the 88x60 image is projected through each of the
+// first 8 (42,240 projections).
+void run_geometry(const char* name) {
+  CameraModel model{};
+  (void)make_camera_model(kErs1100Camera, CameraKind::pinhole, &model);
+  int transforms = 0;
+  for (const Posture& posture : kThesisPostures) {
+    for (int tilt = -35; tilt <= 15; tilt += 5) {
+      for (int pan = -60; pan <= 60; pan += 15) {
+        const HeadAngles head{angle_from_deg(tilt), angle_from_deg(pan), Angle{0}};
+        CameraTransform t{};
+        g_sink = static_cast<std::int32_t>(camera_transform(kErs1100, head, posture.legs, &t));
+        if (std::strcmp(name, "image_tilt") == 0) {
+          Angle phi{0};
+          g_sink = static_cast<std::int32_t>(image_tilt(t, &phi)) + static_cast<std::int32_t>(phi.bam);
+        } else if (std::strcmp(name, "ground_point") == 0 && transforms++ < 8) {
+          for (subpx_q8 y = 0; y < 60 * kSubpxOne; y += kSubpxOne) {
+            for (subpx_q8 x = 0; x < 88 * kSubpxOne; x += kSubpxOne) {
+              GroundPoint g{};
+              g_sink = static_cast<std::int32_t>(ground_point(t, model, x, y, &g)) + g.x + g.y;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
 void run(const char* name, std::uint32_t stride) {
+  if (std::strcmp(name, "camera_transform") == 0 || std::strcmp(name, "ground_point") == 0 ||
+      std::strcmp(name, "image_tilt") == 0) {
+    run_geometry(name);
+    return;
+  }
   if (std::strcmp(name, "sin_q30") == 0) {
     for (std::uint32_t i = 0; i < grid::kAnglePoints; i += stride) g_sink = sin_q30(grid::angle_point(i));
   } else if (std::strcmp(name, "cos_q30") == 0) {

@@ -132,8 +132,8 @@ struct GroundPoint {
 // the union of the pixels: x in [-0.5, x_m + 0.5], y in [-0.5, y_m + 0.5].
 // Statuses: outside_image, camera_below_ground (t34 <= 0), ray_parallel (the
 // ray never meets the field), behind_camera (it meets it behind the lens),
-// overflow (the point is beyond the range of mm_q4, 134 km),
-// invalid_argument (null pointers).
+// overflow (the point is more than 8.4 km from the lens along the optical
+// axis: x_c is held in 1/256 mm), invalid_argument (null pointers).
 Status ground_point(const CameraTransform& transform, const CameraModel& camera, subpx_q8 x, subpx_q8 y,
                     GroundPoint* out) noexcept;
 

@@ -7,6 +7,8 @@ namespace cli {
 
 // argv[0] is the subcommand's name; returns the process exit status.
 int numerics_command(int argc, char** argv);
+int ground_command(int argc, char** argv);
+int error_analysis_command(int argc, char** argv);
 
 }  // namespace cli
 }  // namespace turf

@@ -15,6 +15,10 @@ struct Command {
 const Command kCommands[] = {
     {"numerics", turf::cli::numerics_command,
      "accuracy of the integer numerics against libm [--markdown] [--cycles TSV]"},
+    {"ground", turf::cli::ground_command,
+     "image point -> field point and image tilt: --tilt --pan --roll (--legs | --posture) X Y"},
+    {"error-analysis", turf::cli::error_analysis_command,
+     "thesis sec. 5.2 (Fig. 5.1-5.3) as CSV: --out-dir DIR, or --ten-percent"},
 };
 
 int usage(std::FILE* out) {

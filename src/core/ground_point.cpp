@@ -13,12 +13,10 @@ constexpr std::int64_t ray_dot(const q30 (&row)[3], q30 u, q30 v) noexcept {
   return std::int64_t{row[0]} * kQ30One + std::int64_t{row[1]} * u + std::int64_t{row[2]} * v;
 }
 
-// (t_i4 D - N_i t34) / D in mm_q4 (eq. 3.5.5-3.5.6 over the common
-// denominator D): the q46 numerator drops 12 bits to q34, then one rounded
-// division by D (q30) gives q4.
-Status coordinate(mm_q16 t_i4, q30 n_i, q30 d, mm_q16 t34, mm_q4* out) noexcept {
-  const std::int64_t numerator = std::int64_t{t_i4} * d - std::int64_t{n_i} * t34;  // |.| < 2^58
-  return div64_round(numerator >> (kMm16Shift - kMmShift), d, out);
+// t_i4 + N_i x_c in mm_q4 (eq. 3.5.5-3.5.6 with x_c from 3.5.4): N_i in
+// q30 times x_c in 1/256 mm is q38; t_i4 is mm_q16.
+constexpr mm_q4 coordinate(mm_q16 t_i4, q30 n_i, std::int32_t xc_q8) noexcept {
+  return static_cast<mm_q4>(round_shift(std::int64_t{t_i4} * (1 << 22) + std::int64_t{n_i} * xc_q8, 34));
 }
 
 }  // namespace
@@ -41,15 +39,13 @@ Status ground_point(const CameraTransform& transform, const CameraModel& camera,
   if (d60 == 0) return Status::ray_parallel;
   if (d60 > 0) return Status::behind_camera;
   const auto d = static_cast<q30>(round_shift(d60, kQ30Shift));
-  if (d == 0) return Status::overflow;  // |D| < 2^-31: farther than mm_q4 reaches
+  // x_c = -t34 / D, the distance along the optical axis, in 1/256 mm: one
+  // division serves both coordinates. Beyond 8.4 km it does not fit.
+  std::int32_t xc_q8 = 0;
+  if (d == 0 || div64_round(-std::int64_t{t34} * (1 << 22), d, &xc_q8) != Status::ok) return Status::overflow;
   const auto nx = static_cast<q30>(round_shift(ray_dot(transform.r[0], u, v), kQ30Shift));
   const auto ny = static_cast<q30>(round_shift(ray_dot(transform.r[1], u, v), kQ30Shift));
-  GroundPoint g{};
-  if (coordinate(transform.t[0], nx, d, t34, &g.x) != Status::ok ||
-      coordinate(transform.t[1], ny, d, t34, &g.y) != Status::ok) {
-    return Status::overflow;
-  }
-  *out = g;
+  *out = GroundPoint{coordinate(transform.t[0], nx, xc_q8), coordinate(transform.t[1], ny, xc_q8)};
   return Status::ok;
 }
 

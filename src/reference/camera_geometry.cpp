@@ -90,10 +90,9 @@ Status ground_point(const Transform& transform, const CameraConstants& camera, C
   if (den == 0.0) return Status::ray_parallel;
   const double xc = -t[2][3] / den;  // (3.5.4)
   if (xc <= 0.0) return Status::behind_camera;
+  if (xc >= 2147483648.0 / 256.0) return Status::overflow;  // the core's range: x_c < 8.4 km
   const double xr = t[0][3] - (t[0][0] + t[0][1] * u + t[0][2] * v) / den * t[2][3];  // (3.5.5)
   const double yr = t[1][3] - (t[1][0] + t[1][1] * u + t[1][2] * v) / den * t[2][3];  // (3.5.6)
-  const double limit = 2147483648.0 / 16.0;  // what mm_q4 holds
-  if (std::fabs(xr) >= limit || std::fabs(yr) >= limit) return Status::overflow;
   *x_mm = xr;
   *y_mm = yr;
   return Status::ok;

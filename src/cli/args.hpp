@@ -1,0 +1,36 @@
+// Small helpers shared by the turf subcommands: option parsing, unit
+// conversions at the API edge, JSON output.
+#ifndef TURF_CLI_ARGS_HPP
+#define TURF_CLI_ARGS_HPP
+
+#include <string>
+
+#include "turf/angle.hpp"
+#include "turf/camera.hpp"
+#include "turf/status.hpp"
+
+namespace turf {
+namespace cli {
+
+// Strict number parsing: the whole text must be a finite number.
+bool parse_number(const char* text, double* out);
+// "a,b,c" -> three numbers.
+bool parse_triple(const char* text, double out[3]);
+
+// Units at the API edge, rounded to the nearest step of the core's formats;
+// false when the value does not fit the format.
+bool degrees_to_angle(double deg, Angle* out);      // via q16 degrees
+bool pixels_to_subpx(double px, subpx_q8* out);     // 1/256 px
+bool millimetres_to_q4(double mm, mm_q4* out);      // 1/16 mm
+
+// Prints {"status":"<name>","error":"<message>"} and returns the exit status
+// for a failure: 2 for usage errors (Status::invalid_argument from parsing), 1 otherwise.
+int fail(Status status, const std::string& message, bool usage = false);
+
+// The escaping JSON needs for a message.
+std::string json_string(const std::string& text);
+
+}  // namespace cli
+}  // namespace turf
+
+#endif  // TURF_CLI_ARGS_HPP

@@ -1,0 +1,143 @@
+// turf ground --tilt DEG --pan DEG --roll DEG (--legs H1,H2,H3 | --posture NAME)
+//            [--camera pinhole|thesis] [--reference] X Y
+// The field point (mm, Sigma_robot: x right, y forward) seen at image point
+// (X, Y) pixels, and the image tilt phi, as one JSON object. --reference uses
+// the double-precision reference instead of the fixed-point core.
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "cli/args.hpp"
+#include "cli/commands.hpp"
+#include "reference/camera_geometry.hpp"
+#include "turf/camera.hpp"
+
+namespace turf {
+namespace cli {
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: turf ground --tilt DEG --pan DEG --roll DEG (--legs H1,H2,H3 | --posture NAME) "
+    "[--camera pinhole|thesis] [--reference] X Y";
+
+std::string message(Status s) {
+  switch (s) {
+    case Status::joint_out_of_range: {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "head angles outside the joint ranges (tilt %d..%d, pan %d..%d, roll %d..%d deg)",
+                    kErs1100.tilt_min_deg, kErs1100.tilt_max_deg, kErs1100.pan_min_deg, kErs1100.pan_max_deg,
+                    kErs1100.roll_min_deg, kErs1100.roll_max_deg);
+      return buf;
+    }
+    case Status::impossible_posture: return "leg heights no body can have (1 - alpha^2 - beta^2 <= 0)";
+    case Status::invalid_argument: return "leg heights must be in (0, 400] mm";
+    case Status::outside_image: return "image point outside the 88x60 image (x in [-0.5, 87.5], y in [-0.5, 59.5])";
+    case Status::camera_below_ground: return "the camera is at or below the field";
+    case Status::ray_parallel: return "the ray through this pixel is parallel to the field";
+    case Status::behind_camera: return "the ray through this pixel meets the field behind the camera (above the horizon)";
+    case Status::overflow: return "the ray meets the field farther than 134 km";
+    case Status::looking_backwards: return "the camera looks backwards (t21 < 0): the image tilt is undefined";
+    case Status::camera_vertical: return "the optical axis is vertical: the image tilt is undefined";
+    default: return status_name(s);
+  }
+}
+
+}  // namespace
+
+int ground_command(int argc, char** argv) {
+  double tilt = 0, pan = 0, roll = 0, legs_mm[3] = {0, 0, 0};
+  bool have_tilt = false, have_pan = false, have_roll = false, have_legs = false, reference = false;
+  const char* posture = nullptr;
+  CameraKind kind = CameraKind::pinhole;
+  const char* positional[2] = {nullptr, nullptr};
+  int npos = 0;
+  for (int i = 1; i < argc; ++i) {
+    const char* a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (std::strcmp(a, "--tilt") == 0 && has_value) {
+      have_tilt = parse_number(argv[++i], &tilt);
+      if (!have_tilt) return fail(Status::invalid_argument, "--tilt needs a number of degrees", true);
+    } else if (std::strcmp(a, "--pan") == 0 && has_value) {
+      have_pan = parse_number(argv[++i], &pan);
+      if (!have_pan) return fail(Status::invalid_argument, "--pan needs a number of degrees", true);
+    } else if (std::strcmp(a, "--roll") == 0 && has_value) {
+      have_roll = parse_number(argv[++i], &roll);
+      if (!have_roll) return fail(Status::invalid_argument, "--roll needs a number of degrees", true);
+    } else if (std::strcmp(a, "--legs") == 0 && has_value) {
+      have_legs = parse_triple(argv[++i], legs_mm);
+      if (!have_legs) return fail(Status::invalid_argument, "--legs needs H1,H2,H3 in mm", true);
+    } else if (std::strcmp(a, "--posture") == 0 && has_value) {
+      posture = argv[++i];
+    } else if (std::strcmp(a, "--camera") == 0 && has_value) {
+      const char* c = argv[++i];
+      if (std::strcmp(c, "pinhole") == 0) {
+        kind = CameraKind::pinhole;
+      } else if (std::strcmp(c, "thesis") == 0) {
+        kind = CameraKind::thesis;
+      } else {
+        return fail(Status::invalid_argument, "--camera is pinhole or thesis", true);
+      }
+    } else if (std::strcmp(a, "--reference") == 0) {
+      reference = true;
+    } else if (a[0] == '-' && a[1] == '-') {
+      return fail(Status::invalid_argument, std::string("unknown or incomplete option ") + a + "; " + kUsage, true);
+    } else if (npos < 2) {
+      positional[npos++] = a;
+    } else {
+      return fail(Status::invalid_argument, kUsage, true);
+    }
+  }
+  double x_px = 0, y_px = 0;
+  if (!have_tilt || !have_pan || !have_roll || npos != 2 || have_legs == (posture != nullptr) ||
+      !parse_number(positional[0], &x_px) || !parse_number(positional[1], &y_px)) {
+    return fail(Status::invalid_argument, kUsage, true);
+  }
+  HeadAngles head{};
+  if (!degrees_to_angle(tilt, &head.tilt) || !degrees_to_angle(pan, &head.pan) ||
+      !degrees_to_angle(roll, &head.roll)) {
+    return fail(Status::invalid_argument, "head angles must be below 32768 deg in magnitude", true);
+  }
+  LegHeights legs{};
+  if (posture != nullptr) {
+    const Status s = find_posture(kThesisPostures, kThesisPostureCount, posture, &legs);
+    if (s != Status::ok) {
+      std::string names;
+      for (const Posture& p : kThesisPostures) names += std::string(names.empty() ? "" : ", ") + p.name;
+      return fail(s, std::string("no posture '") + posture + "' (Table 3.1: " + names + ")", true);
+    }
+  } else if (!millimetres_to_q4(legs_mm[0], &legs.h1) || !millimetres_to_q4(legs_mm[1], &legs.h2) ||
+             !millimetres_to_q4(legs_mm[2], &legs.h3)) {
+    return fail(Status::invalid_argument, "leg heights out of range", true);
+  }
+  subpx_q8 x = 0, y = 0;
+  if (!pixels_to_subpx(x_px, &x) || !pixels_to_subpx(y_px, &y)) return fail(Status::outside_image, message(Status::outside_image));
+
+  double x_mm = 0, y_mm = 0, phi_deg = 0;
+  Status s = Status::ok;
+  if (reference) {
+    // The reference gets the core's inputs exactly (the quantised x, y too).
+    ref::Transform t{};
+    s = ref::camera_transform(kErs1100, head, legs, &t);
+    if (s == Status::ok) s = ref::ground_point(t, kErs1100Camera, kind, x / 256.0, y / 256.0, &x_mm, &y_mm);
+    if (s == Status::ok) s = ref::image_tilt(t, &phi_deg);
+  } else {
+    CameraModel model{};
+    CameraTransform t{};
+    GroundPoint g{};
+    Angle phi{0};
+    s = make_camera_model(kErs1100Camera, kind, &model);
+    if (s == Status::ok) s = camera_transform(kErs1100, head, legs, &t);
+    if (s == Status::ok) s = ground_point(t, model, x, y, &g);
+    if (s == Status::ok) s = image_tilt(t, &phi);
+    x_mm = g.x / 16.0;
+    y_mm = g.y / 16.0;
+    phi_deg = angle_to_deg_q16(phi) / 65536.0;
+  }
+  if (s != Status::ok) return fail(s, message(s));
+  std::printf("{\"status\":\"ok\",\"x_mm\":%.4f,\"y_mm\":%.4f,\"phi_deg\":%.6f}\n", x_mm, y_mm, phi_deg);
+  return 0;
+}
+
+}  // namespace cli
+}  // namespace turf
