@@ -32,6 +32,7 @@ GTEST_CXXFLAGS := $(CXXSTD) -O2 -isystem $(GTEST_DIR)/include -I$(GTEST_DIR)
 
 CORE_SRC := $(sort $(wildcard src/core/*.cpp))
 REF_SRC := $(sort $(wildcard src/reference/*.cpp))
+SIM_SRC := $(sort $(wildcard src/sim/*.cpp))
 TEST_SRC := $(sort $(wildcard tests/*.cpp))
 CLI_SRC := $(sort $(wildcard src/cli/*.cpp))
 BENCH_SRC := $(sort $(wildcard bench/bench_*.cpp))
@@ -41,9 +42,9 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 # Order-only prerequisite that installs what an arch needs (toolchain/setup).
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
-.PHONY: all test check-core bench cycles cycles-selftest demo numerics-table plots clean \
-  setup-gtest setup-cross setup-bench setup-plots
-all: build/host/libturf.a build/host/libturf_ref.a build/host/turf
+.PHONY: all test check-core bench cycles cycles-selftest demo numerics-table plots pictures clean \
+  setup-gtest setup-cross setup-bench setup-plots setup-render
+all: build/host/libturf.a build/host/libturf_ref.a build/host/libturf_sim.a build/host/turf
 
 setup-gtest:
 	@toolchain/setup gtest
@@ -77,21 +78,30 @@ build/$(1)/libturf_ref.a: $(call objs,$(1),$(REF_SRC))
 	@rm -f $$@
 	$$(AR_$(1)) rcs $$@ $$^
 
+build/$(1)/libturf_sim.a: $(call objs,$(1),$(SIM_SRC))
+	@rm -f $$@
+	$$(AR_$(1)) rcs $$@ $$^
+
 build/$(1)/gtest/%.o: $(GTEST_DIR)/src/%.cc $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
 	@mkdir -p $$(@D)
 	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $(GTEST_CXXFLAGS) -c $$< -o $$@
 
-build/$(1)/turf_tests: $(call objs,$(1),$(TEST_SRC)) build/$(1)/libturf_ref.a build/$(1)/libturf.a \
+build/$(1)/turf_tests: $(call objs,$(1),$(TEST_SRC)) build/$(1)/libturf_sim.a build/$(1)/libturf_ref.a build/$(1)/libturf.a \
     build/$(1)/gtest/gtest-all.o build/$(1)/gtest/gtest_main.o
 	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) -o $$@ $$^ $$(LDFLAGS_$(1)) -pthread
 
--include $(patsubst %.o,%.d,$(call objs,$(1),$(CORE_SRC) $(REF_SRC) $(TEST_SRC) $(CLI_SRC) $(BENCH_SRC)))
+-include $(patsubst %.o,%.d,$(call objs,$(1),$(CORE_SRC) $(REF_SRC) $(SIM_SRC) $(TEST_SRC) $(CLI_SRC) $(BENCH_SRC)))
 endef
 $(foreach a,$(ARCHS),$(eval $(call arch_rules,$(a))))
 
 # ------------------------------------------------------------ host tools
-build/host/turf: $(call objs,host,$(CLI_SRC)) build/host/libturf_ref.a build/host/libturf.a
-	$(CXX_host) -o $@ $^
+build/host/turf: $(call objs,host,$(CLI_SRC)) build/host/libturf_sim.a build/host/libturf_ref.a build/host/libturf.a
+	$(CXX_host) -o $@ $^ -lpng
+
+# The CLI writes PNG pictures through Debian's libpng.
+$(call objs,host,$(CLI_SRC)): | setup-render
+setup-render:
+	@toolchain/setup render
 
 build/host/cyclecount: toolchain/cyclecount.cpp
 	@mkdir -p $(@D)
@@ -174,6 +184,22 @@ plots: build/host/turf | setup-plots
 	build/host/turf error-analysis --out-dir build/plots
 	gnuplot -e "dir='build/plots'; out='docs/figures'" docs/plots/error_analysis.gp
 	@build/host/turf error-analysis --ten-percent
+
+# Example frames of the synthetic camera (docs/synthetic_camera.md): the
+# thesis's experiment scenes, with noise as in the thesis's conditions.
+PICTURES := \
+  "line400 --pose -550,0,-150 --tilt -15 --pan 0 --roll 0 --posture forward2" \
+  "touch500 --pose -400,400,90 --tilt -5 --pan 0 --roll 0 --posture forward2 --no-lines" \
+  "table51_d100 --pose -550,0,180 --tilt -15 --pan 0 --roll 0 --posture forward2 --robot -795,185,90,red --robot -795,-115,90,blue" \
+  "robot500 --pose -800,0,0 --tilt 5 --pan 0 --roll 0 --posture forward2 --robot -287.5,0,180,blue" \
+  "game --pose 300,-200,150 --tilt -10 --pan 30 --roll 0 --posture turn1 --robot -200,100,-30,red --robot -350,-350,80,blue --ball -150,-100" \
+  "green_person --pose -300,300,90 --tilt 0 --pan 0 --roll 0 --posture turn1 --clutter 0 --green-person"
+pictures: build/host/turf
+	@mkdir -p build/pictures docs/figures
+	@seed=0; for p in $(PICTURES); do set -- $$p; name=$$1; shift; seed=$$((seed + 1)); \
+	  build/host/turf render "$$@" --seed $$seed -o build/pictures/$$name.pam --png docs/figures/sim_$$name.png \
+	    >/dev/null || exit 1; \
+	  echo "docs/figures/sim_$$name.png"; done
 
 # ------------------------------------------------------------ main job
 demo: build/host/turf

@@ -10,25 +10,13 @@
 #include <string>
 
 #include "reference/camera_geometry.hpp"
+#include "sim/random.hpp"
 #include "turf/camera.hpp"
 
 namespace turf {
 namespace {
 
-// splitmix64: the same cases on every ISA.
-struct Random {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  // uniform in [lo, hi]
-  std::int64_t range(std::int64_t lo, std::int64_t hi) {
-    return lo + static_cast<std::int64_t>(next() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-};
+using Random = sim::Random;  // splitmix64: the same cases on every ISA
 
 CameraModel model(CameraKind kind) {
   CameraModel m{};
@@ -38,22 +26,22 @@ CameraModel model(CameraKind kind) {
 
 // A head angle uniform within [min, max] deg, or (2% of cases) anywhere.
 Angle random_angle(Random& rng, std::int32_t min_deg, std::int32_t max_deg) {
-  if (rng.range(0, 49) == 0) return Angle{static_cast<std::uint32_t>(rng.next())};
+  if (rng.integer(0, 49) == 0) return Angle{static_cast<std::uint32_t>(rng.next())};
   return Angle{static_cast<std::uint32_t>(
-      rng.range(angle_from_deg(min_deg).signed_bam(), angle_from_deg(max_deg).signed_bam()))};
+      rng.integer(angle_from_deg(min_deg).signed_bam(), angle_from_deg(max_deg).signed_bam()))};
 }
 
 LegHeights random_legs(Random& rng) {
-  const int kind = static_cast<int>(rng.range(0, 9));
+  const int kind = static_cast<int>(rng.integer(0, 9));
   if (kind == 0) {  // anything, often impossible
-    return LegHeights{static_cast<mm_q4>(rng.range(1, 250 * 16)), static_cast<mm_q4>(rng.range(1, 250 * 16)),
-                      static_cast<mm_q4>(rng.range(1, 250 * 16))};
+    return LegHeights{static_cast<mm_q4>(rng.integer(1, 250 * 16)), static_cast<mm_q4>(rng.integer(1, 250 * 16)),
+                      static_cast<mm_q4>(rng.integer(1, 250 * 16))};
   }
-  LegHeights legs = kThesisPostures[rng.range(0, kThesisPostureCount - 1)].legs;
+  LegHeights legs = kThesisPostures[rng.integer(0, kThesisPostureCount - 1)].legs;
   if (kind >= 3) {  // a posture off by up to 10 mm per leg
-    legs.h1 += static_cast<mm_q4>(rng.range(-160, 160));
-    legs.h2 += static_cast<mm_q4>(rng.range(-160, 160));
-    legs.h3 += static_cast<mm_q4>(rng.range(-160, 160));
+    legs.h1 += static_cast<mm_q4>(rng.integer(-160, 160));
+    legs.h2 += static_cast<mm_q4>(rng.integer(-160, 160));
+    legs.h3 += static_cast<mm_q4>(rng.integer(-160, 160));
   }
   return legs;
 }
@@ -98,8 +86,8 @@ TEST(CameraGeometry, FixedPointMatchesTheReference) {
 
     const CameraKind kind = c % 2 ? CameraKind::thesis : CameraKind::pinhole;
     for (int k = 0; k < kPointsPerCase; ++k) {
-      const auto x = static_cast<subpx_q8>(rng.range(-256, 87 * 256 + 256));
-      const auto y = static_cast<subpx_q8>(rng.range(-256, 59 * 256 + 256));
+      const auto x = static_cast<subpx_q8>(rng.integer(-256, 87 * 256 + 256));
+      const auto y = static_cast<subpx_q8>(rng.integer(-256, 59 * 256 + 256));
       GroundPoint g{};
       double gx = 0.0, gy = 0.0;
       const Status g_fixed = ground_point(fixed, models[c % 2], x, y, &g);

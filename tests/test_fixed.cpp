@@ -96,7 +96,10 @@ TEST(Status, EveryCodeHasADistinctName) {
                         Status::ray_parallel,
                         Status::behind_camera,
                         Status::looking_backwards,
-                        Status::camera_vertical};
+                        Status::camera_vertical,
+                        Status::bad_frame_header,
+                        Status::wrong_frame_size,
+                        Status::truncated_frame};
   for (Status a : all) {
     ASSERT_NE(status_name(a), nullptr);
     for (Status b : all) {

@@ -24,6 +24,10 @@ enum class Status : std::uint8_t {
   behind_camera,        // the pixel's ray meets the field behind the lens
   looking_backwards,    // the optical axis points backwards (t21 < 0): phi undefined
   camera_vertical,      // the optical axis is vertical: phi undefined
+  // frames (frame.hpp)
+  bad_frame_header,   // not a TURF_YUVC PAM header
+  wrong_frame_size,   // other dimensions than 88 x 60 x 4, or bytes after the pixels
+  truncated_frame,    // fewer bytes than the pixels need
 };
 
 // Stable lower-case name of a status ("ok", "division_by_zero", ...).

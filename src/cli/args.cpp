@@ -69,6 +69,69 @@ std::string json_string(const std::string& text) {
   return out + "\"";
 }
 
+OptionResult parse_camera_option(int argc, char** argv, int* i, CameraOptions* o, std::string* error) {
+  const std::string a = argv[*i];
+  const bool has_value = *i + 1 < argc;
+  const auto angle = [&](double* slot, bool* have) {
+    *have = has_value && parse_number(argv[++*i], slot);
+    if (!*have) *error = a + " needs a number of degrees";
+    return *have ? OptionResult::taken : OptionResult::bad;
+  };
+  if (a == "--tilt") return angle(&o->tilt, &o->have_tilt);
+  if (a == "--pan") return angle(&o->pan, &o->have_pan);
+  if (a == "--roll") return angle(&o->roll, &o->have_roll);
+  if (a == "--legs") {
+    o->have_legs = has_value && parse_triple(argv[++*i], o->legs_mm);
+    if (!o->have_legs) *error = "--legs needs H1,H2,H3 in mm";
+    return o->have_legs ? OptionResult::taken : OptionResult::bad;
+  }
+  if (a == "--posture") {
+    if (!has_value) {
+      *error = "--posture needs a name";
+      return OptionResult::bad;
+    }
+    o->posture = argv[++*i];
+    return OptionResult::taken;
+  }
+  if (a == "--camera") {
+    const std::string c = has_value ? argv[++*i] : "";
+    if (c == "pinhole" || c == "thesis") {
+      o->kind = c == "pinhole" ? CameraKind::pinhole : CameraKind::thesis;
+      return OptionResult::taken;
+    }
+    *error = "--camera is pinhole or thesis";
+    return OptionResult::bad;
+  }
+  return OptionResult::not_mine;
+}
+
+bool finish_camera_options(CameraOptions* o, Status* status, std::string* error) {
+  *status = Status::invalid_argument;
+  if (!o->have_tilt || !o->have_pan || !o->have_roll) {
+    *error = "--tilt, --pan and --roll are all required";
+    return false;
+  }
+  if (o->have_legs == (o->posture != nullptr)) {
+    *error = "give exactly one of --legs H1,H2,H3 and --posture NAME";
+    return false;
+  }
+  if (o->posture != nullptr) {
+    LegHeights legs{};
+    const Status s = find_posture(kThesisPostures, kThesisPostureCount, o->posture, &legs);
+    if (s != Status::ok) {
+      std::string names;
+      for (const Posture& p : kThesisPostures) names += std::string(names.empty() ? "" : ", ") + p.name;
+      *status = s;
+      *error = std::string("no posture '") + o->posture + "' (Table 3.1: " + names + ")";
+      return false;
+    }
+    o->legs_mm[0] = legs.h1 / 16.0;
+    o->legs_mm[1] = legs.h2 / 16.0;
+    o->legs_mm[2] = legs.h3 / 16.0;
+  }
+  return true;
+}
+
 int fail(Status status, const std::string& message, bool usage) {
   std::printf("{\"status\":%s,\"error\":%s}\n", json_string(status_name(status)).c_str(),
               json_string(message).c_str());

@@ -23,6 +23,23 @@ bool degrees_to_angle(double deg, Angle* out);      // via q16 degrees
 bool pixels_to_subpx(double px, subpx_q8* out);     // 1/256 px
 bool millimetres_to_q4(double mm, mm_q4* out);      // 1/16 mm
 
+// The options that give a camera state, shared by `ground` and `render`:
+// --tilt --pan --roll DEG, --legs H1,H2,H3 | --posture NAME, --camera MODEL.
+struct CameraOptions {
+  double tilt = 0, pan = 0, roll = 0;
+  bool have_tilt = false, have_pan = false, have_roll = false, have_legs = false;
+  double legs_mm[3] = {0, 0, 0};
+  const char* posture = nullptr;
+  CameraKind kind = CameraKind::pinhole;
+};
+enum class OptionResult { not_mine, taken, bad };
+// Looks at argv[*i]; when it is a camera option, takes it (and its value,
+// advancing *i). `bad` comes with a message in *error.
+OptionResult parse_camera_option(int argc, char** argv, int* i, CameraOptions* o, std::string* error);
+// All three angles and exactly one of --legs / --posture given; a posture
+// resolved to its leg heights in legs_mm. On failure: the status and message.
+bool finish_camera_options(CameraOptions* o, Status* status, std::string* error);
+
 // Prints {"status":"<name>","error":"<message>"} and returns the exit status
 // for a failure: 2 for usage errors (Status::invalid_argument from parsing), 1 otherwise.
 int fail(Status status, const std::string& message, bool usage = false);

@@ -9,6 +9,8 @@ namespace cli {
 int numerics_command(int argc, char** argv);
 int ground_command(int argc, char** argv);
 int error_analysis_command(int argc, char** argv);
+int render_command(int argc, char** argv);
+int corpus_command(int argc, char** argv);
 
 }  // namespace cli
 }  // namespace turf

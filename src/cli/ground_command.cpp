@@ -46,70 +46,44 @@ std::string message(Status s) {
 }  // namespace
 
 int ground_command(int argc, char** argv) {
-  double tilt = 0, pan = 0, roll = 0, legs_mm[3] = {0, 0, 0};
-  bool have_tilt = false, have_pan = false, have_roll = false, have_legs = false, reference = false;
-  const char* posture = nullptr;
-  CameraKind kind = CameraKind::pinhole;
+  CameraOptions camera;
+  bool reference = false;
   const char* positional[2] = {nullptr, nullptr};
   int npos = 0;
   for (int i = 1; i < argc; ++i) {
+    std::string why;
+    const OptionResult r = parse_camera_option(argc, argv, &i, &camera, &why);
+    if (r == OptionResult::bad) return fail(Status::invalid_argument, why, true);
+    if (r == OptionResult::taken) continue;
     const char* a = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (std::strcmp(a, "--tilt") == 0 && has_value) {
-      have_tilt = parse_number(argv[++i], &tilt);
-      if (!have_tilt) return fail(Status::invalid_argument, "--tilt needs a number of degrees", true);
-    } else if (std::strcmp(a, "--pan") == 0 && has_value) {
-      have_pan = parse_number(argv[++i], &pan);
-      if (!have_pan) return fail(Status::invalid_argument, "--pan needs a number of degrees", true);
-    } else if (std::strcmp(a, "--roll") == 0 && has_value) {
-      have_roll = parse_number(argv[++i], &roll);
-      if (!have_roll) return fail(Status::invalid_argument, "--roll needs a number of degrees", true);
-    } else if (std::strcmp(a, "--legs") == 0 && has_value) {
-      have_legs = parse_triple(argv[++i], legs_mm);
-      if (!have_legs) return fail(Status::invalid_argument, "--legs needs H1,H2,H3 in mm", true);
-    } else if (std::strcmp(a, "--posture") == 0 && has_value) {
-      posture = argv[++i];
-    } else if (std::strcmp(a, "--camera") == 0 && has_value) {
-      const char* c = argv[++i];
-      if (std::strcmp(c, "pinhole") == 0) {
-        kind = CameraKind::pinhole;
-      } else if (std::strcmp(c, "thesis") == 0) {
-        kind = CameraKind::thesis;
-      } else {
-        return fail(Status::invalid_argument, "--camera is pinhole or thesis", true);
-      }
-    } else if (std::strcmp(a, "--reference") == 0) {
+    if (std::strcmp(a, "--reference") == 0) {
       reference = true;
     } else if (a[0] == '-' && a[1] == '-') {
-      return fail(Status::invalid_argument, std::string("unknown or incomplete option ") + a + "; " + kUsage, true);
+      return fail(Status::invalid_argument, std::string("unknown option ") + a + "; " + kUsage, true);
     } else if (npos < 2) {
       positional[npos++] = a;
     } else {
       return fail(Status::invalid_argument, kUsage, true);
     }
   }
+  Status status = Status::ok;
+  std::string why;
+  if (!finish_camera_options(&camera, &status, &why)) return fail(status, why + "; " + kUsage, true);
   double x_px = 0, y_px = 0;
-  if (!have_tilt || !have_pan || !have_roll || npos != 2 || have_legs == (posture != nullptr) ||
-      !parse_number(positional[0], &x_px) || !parse_number(positional[1], &y_px)) {
+  if (npos != 2 || !parse_number(positional[0], &x_px) || !parse_number(positional[1], &y_px)) {
     return fail(Status::invalid_argument, kUsage, true);
   }
   HeadAngles head{};
-  if (!degrees_to_angle(tilt, &head.tilt) || !degrees_to_angle(pan, &head.pan) ||
-      !degrees_to_angle(roll, &head.roll)) {
+  if (!degrees_to_angle(camera.tilt, &head.tilt) || !degrees_to_angle(camera.pan, &head.pan) ||
+      !degrees_to_angle(camera.roll, &head.roll)) {
     return fail(Status::invalid_argument, "head angles must be below 32768 deg in magnitude", true);
   }
   LegHeights legs{};
-  if (posture != nullptr) {
-    const Status s = find_posture(kThesisPostures, kThesisPostureCount, posture, &legs);
-    if (s != Status::ok) {
-      std::string names;
-      for (const Posture& p : kThesisPostures) names += std::string(names.empty() ? "" : ", ") + p.name;
-      return fail(s, std::string("no posture '") + posture + "' (Table 3.1: " + names + ")", true);
-    }
-  } else if (!millimetres_to_q4(legs_mm[0], &legs.h1) || !millimetres_to_q4(legs_mm[1], &legs.h2) ||
-             !millimetres_to_q4(legs_mm[2], &legs.h3)) {
+  if (!millimetres_to_q4(camera.legs_mm[0], &legs.h1) || !millimetres_to_q4(camera.legs_mm[1], &legs.h2) ||
+      !millimetres_to_q4(camera.legs_mm[2], &legs.h3)) {
     return fail(Status::invalid_argument, "leg heights out of range", true);
   }
+  const CameraKind kind = camera.kind;
   subpx_q8 x = 0, y = 0;
   if (!pixels_to_subpx(x_px, &x) || !pixels_to_subpx(y_px, &y)) return fail(Status::outside_image, message(Status::outside_image));
 

@@ -19,6 +19,8 @@ const Command kCommands[] = {
      "image point -> field point and image tilt: --tilt --pan --roll (--legs | --posture) X Y"},
     {"error-analysis", turf::cli::error_analysis_command,
      "thesis sec. 5.2 (Fig. 5.1-5.3) as CSV: --out-dir DIR, or --ten-percent"},
+    {"render", turf::cli::render_command, "one synthetic frame with its truth: --pose --tilt ... -o NAME.pam"},
+    {"corpus", turf::cli::corpus_command, "the deterministic scenario corpus: --seed S -o DIR"},
 };
 
 int usage(std::FILE* out) {

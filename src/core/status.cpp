@@ -18,6 +18,9 @@ const char* status_name(Status status) noexcept {
     case Status::behind_camera: return "behind_camera";
     case Status::looking_backwards: return "looking_backwards";
     case Status::camera_vertical: return "camera_vertical";
+    case Status::bad_frame_header: return "bad_frame_header";
+    case Status::wrong_frame_size: return "wrong_frame_size";
+    case Status::truncated_frame: return "truncated_frame";
   }
   return "unknown_status";
 }

@@ -5,6 +5,7 @@
 
 #include "trig_kernel.hpp"
 #include "turf/camera.hpp"
+#include "turf/field.hpp"
 
 namespace turf {
 
@@ -39,6 +40,36 @@ constexpr Posture kThesisPostures[kThesisPostureCount] = {
     {"backward1", {80 * kMmOne, 83 * kMmOne, 110 * kMmOne}},
     {"backward2", {83 * kMmOne, 80 * kMmOne, 112 * kMmOne}},
     {"turn1", {80 * kMmOne, 80 * kMmOne, 113 * kMmOne}},
+};
+
+}  // namespace turf
+
+namespace turf {
+
+// Spec sec. 1 (thesis table in sec. 4.3): rho in mm_q16; 1000 sqrt(2) mm is
+// 92681900 / 65536 (4e-7 mm short).
+constexpr mm_q16 kCornerRho = 92681900;
+constexpr FieldLine kFieldLines[kFieldLineCount] = {
+    {"touch line 1", mm_to_q16(900), angle_from_deg(0), FeatureKind::wall},
+    {"touch line 2", mm_to_q16(-900), angle_from_deg(0), FeatureKind::wall},
+    {"goal line 1", mm_to_q16(1400), angle_from_deg(90), FeatureKind::wall},
+    {"goal line 2", mm_to_q16(-1400), angle_from_deg(90), FeatureKind::wall},
+    {"corner 1", kCornerRho, angle_from_deg(-45), FeatureKind::wall},
+    {"corner 2", kCornerRho, angle_from_deg(45), FeatureKind::wall},
+    {"corner 3", -kCornerRho, angle_from_deg(-45), FeatureKind::wall},
+    {"corner 4", -kCornerRho, angle_from_deg(45), FeatureKind::wall},
+    {"penalty line 1", mm_to_q16(950), angle_from_deg(90), FeatureKind::line},
+    {"penalty line 2", mm_to_q16(-950), angle_from_deg(90), FeatureKind::line},
+    {"halfway line", mm_to_q16(0), angle_from_deg(90), FeatureKind::line},
+};
+
+constexpr Landmark kLandmarks[kLandmarkCount] = {
+    {"pink/sky blue", mm_to_q16(-1350), mm_to_q16(1100), kCdtPink, kCdtSkyBlue},
+    {"pink/green", mm_to_q16(0), mm_to_q16(1100), kCdtPink, kCdtGreen},
+    {"pink/yellow", mm_to_q16(1350), mm_to_q16(1100), kCdtPink, kCdtYellow},
+    {"sky blue/pink", mm_to_q16(-1350), mm_to_q16(-1100), kCdtSkyBlue, kCdtPink},
+    {"green/pink", mm_to_q16(0), mm_to_q16(-1100), kCdtGreen, kCdtPink},
+    {"yellow/pink", mm_to_q16(1350), mm_to_q16(-1100), kCdtYellow, kCdtPink},
 };
 
 }  // namespace turf

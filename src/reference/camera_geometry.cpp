@@ -74,18 +74,52 @@ Status camera_transform(const RobotConstants& robot, const HeadAngles& head, con
   return Status::ok;
 }
 
+namespace {
+
+// K_u, K_v of the spec's pinhole and printed models (sec. 3.3).
+void slopes(const CameraConstants& camera, CameraKind kind, double* ku, double* kv) {
+  const double xm = camera.width - 1, ym = camera.height - 1;
+  const double hm = camera.h_fov_deg * kPi / 180.0, vm = camera.v_fov_deg * kPi / 180.0;
+  *ku = kind == CameraKind::pinhole ? std::tan(hm / 2) / (xm / 2) : std::tan(hm) / xm;
+  *kv = kind == CameraKind::pinhole ? std::tan(vm / 2) / (ym / 2) : std::tan(vm) / ym;
+}
+
+}  // namespace
+
+void camera_ray(const CameraConstants& camera, CameraKind kind, double x_px, double y_px, double* u, double* v) {
+  double ku = 0, kv = 0;
+  slopes(camera, kind, &ku, &kv);
+  *u = ((camera.width - 1) / 2.0 - x_px) * ku;   // (3.3.3)
+  *v = ((camera.height - 1) / 2.0 - y_px) * kv;  // (3.3.4)
+}
+
+void image_point(const CameraConstants& camera, CameraKind kind, double u, double v, double* x_px, double* y_px) {
+  double ku = 0, kv = 0;
+  slopes(camera, kind, &ku, &kv);
+  *x_px = (camera.width - 1) / 2.0 - u / ku;
+  *y_px = (camera.height - 1) / 2.0 - v / kv;
+}
+
+Status project(const Transform& transform, const CameraConstants& camera, CameraKind kind, const double (&p)[3],
+               double* x_px, double* y_px) {
+  const double (&t)[4][4] = transform.t;
+  double c[3];  // Sigma_cam = R^T (p - t)
+  for (int j = 0; j < 3; ++j) {
+    c[j] = t[0][j] * (p[0] - t[0][3]) + t[1][j] * (p[1] - t[1][3]) + t[2][j] * (p[2] - t[2][3]);
+  }
+  if (c[0] <= 0.0) return Status::behind_camera;
+  image_point(camera, kind, c[1] / c[0], c[2] / c[0], x_px, y_px);
+  return Status::ok;
+}
+
 Status ground_point(const Transform& transform, const CameraConstants& camera, CameraKind kind, double x_px,
                     double y_px, double* x_mm, double* y_mm) {
   const double xm = camera.width - 1, ym = camera.height - 1;
   if (x_px < -0.5 || x_px > xm + 0.5 || y_px < -0.5 || y_px > ym + 0.5) return Status::outside_image;
   const double (&t)[4][4] = transform.t;
   if (t[2][3] <= 0.0) return Status::camera_below_ground;
-  const double hm = camera.h_fov_deg * kPi / 180.0, vm = camera.v_fov_deg * kPi / 180.0;
-  // The ray (1, u, v) (sec. 3.3; the spec's pinhole and printed models).
-  const double u = kind == CameraKind::pinhole ? (xm / 2 - x_px) * std::tan(hm / 2) / (xm / 2)
-                                               : (xm / 2 - x_px) * std::tan(hm) / xm;
-  const double v = kind == CameraKind::pinhole ? (ym / 2 - y_px) * std::tan(vm / 2) / (ym / 2)
-                                               : (ym / 2 - y_px) * std::tan(vm) / ym;
+  double u = 0, v = 0;
+  camera_ray(camera, kind, x_px, y_px, &u, &v);
   const double den = t[2][0] + t[2][1] * u + t[2][2] * v;
   if (den == 0.0) return Status::ray_parallel;
   const double xc = -t[2][3] / den;  // (3.5.4)

@@ -24,6 +24,16 @@ double mm16(mm_q16 v);
 Status camera_transform(const RobotConstants& robot, const HeadAngles& head, const LegHeights& legs,
                         Transform* out);
 
+// The camera model (sec. 3.3): image point (x_px, y_px) is the ray (1, u, v)
+// in Sigma_cam, and back.
+void camera_ray(const CameraConstants& camera, CameraKind kind, double x_px, double y_px, double* u, double* v);
+void image_point(const CameraConstants& camera, CameraKind kind, double u, double v, double* x_px, double* y_px);
+
+// A point of Sigma_robot (mm) to the image: behind_camera when it is not in
+// front of the lens (x_c <= 0). The image point may lie outside the image.
+Status project(const Transform& transform, const CameraConstants& camera, CameraKind kind, const double (&p)[3],
+               double* x_px, double* y_px);
+
 // (x_px, y_px) in pixels to the field, mm. `camera` and `kind` give the model.
 Status ground_point(const Transform& transform, const CameraConstants& camera, CameraKind kind, double x_px,
                     double y_px, double* x_mm, double* y_mm);

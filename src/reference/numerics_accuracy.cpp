@@ -1,11 +1,11 @@
 #include "reference/numerics_accuracy.hpp"
 
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
 #include <string>
 
 #include "reference/numerics_grid.hpp"
+#include "reference/text.hpp"
 #include "turf/numerics.hpp"
 #include "turf/tables.hpp"
 
@@ -18,15 +18,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kQ30 = 1073741824.0;
 
 double radians(Angle a) { return static_cast<double>(a.bam) * (2.0 * kPi / 4294967296.0); }
-
-__attribute__((format(printf, 1, 2))) std::string format(const char* fmt, ...) {
-  char buf[128];
-  va_list args;
-  va_start(args, fmt);
-  std::vsnprintf(buf, sizeof buf, fmt, args);
-  va_end(args);
-  return buf;
-}
 
 // Keeps the largest error and where it happened.
 struct Worst {

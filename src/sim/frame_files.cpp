@@ -1,0 +1,130 @@
+#include "sim/frame_files.hpp"
+
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <vector>
+
+namespace turf {
+namespace sim {
+
+namespace {
+
+bool read_file(const std::string& path, std::string* data, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot open";
+    return false;
+  }
+  data->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return true;
+}
+
+bool write_file(const std::string& path, const void* data, std::size_t size, std::string* error) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+  out.close();
+  if (!out) {
+    *error = path + ": cannot write";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string sidecar_path(const std::string& pam_path) {
+  const std::string ext = ".pam";
+  if (pam_path.size() > ext.size() && pam_path.compare(pam_path.size() - ext.size(), ext.size(), ext) == 0) {
+    return pam_path.substr(0, pam_path.size() - ext.size()) + ".json";
+  }
+  return pam_path + ".json";
+}
+
+bool read_frame(const std::string& pam_path, Frame* frame, std::string* error) {
+  std::string data;
+  if (!read_file(pam_path, &data, error)) return false;
+  if (data.size() > 0xFFFFFFFFu) {
+    *error = pam_path + ": wrong_frame_size: file larger than 4 GB";
+    return false;
+  }
+  FrameParseError e{"", 0, 0};
+  const Status s = parse_frame_pam(reinterpret_cast<const std::uint8_t*>(data.data()),
+                                   static_cast<std::uint32_t>(data.size()), frame, &e);
+  if (s == Status::ok) return true;
+  std::ostringstream msg;
+  msg << pam_path << ": " << status_name(s) << ": " << e.what;
+  if (s == Status::truncated_frame) {
+    msg << " (" << e.value << " of " << kFramePamDataSize << " bytes after the header)";
+  } else if (s == Status::wrong_frame_size && e.value != 0) {
+    msg << " (found " << e.value << ")";
+  }
+  msg << ", at byte " << e.offset;
+  *error = msg.str();
+  return false;
+}
+
+bool write_frame(const std::string& pam_path, const Frame& frame, std::string* error) {
+  std::vector<std::uint8_t> buffer(kFramePamSize);
+  if (write_frame_pam(frame, buffer.data(), kFramePamSize) != Status::ok) {
+    *error = pam_path + ": cannot encode the frame";
+    return false;
+  }
+  return write_file(pam_path, buffer.data(), buffer.size(), error);
+}
+
+bool read_sidecar(const std::string& json_path, CameraState* state, Json* all, std::string* error) {
+  std::string text;
+  if (!read_file(json_path, &text, error)) return false;
+  Json j;
+  std::string why;
+  if (!parse_json(text, &j, &why)) {
+    *error = json_path + ": bad JSON: " + why;
+    return false;
+  }
+  if (j.type() != Json::Type::object) {
+    *error = json_path + ": the side file must be a JSON object";
+    return false;
+  }
+  CameraState s;
+  const char* angles[3] = {"tilt_deg", "pan_deg", "roll_deg"};
+  double* slots[3] = {&s.tilt_deg, &s.pan_deg, &s.roll_deg};
+  for (int i = 0; i < 3; ++i) {
+    const Json* v = j.find(angles[i]);
+    if (v == nullptr || !v->is_number()) {
+      *error = json_path + ": \"" + angles[i] + "\" must be a number (degrees)";
+      return false;
+    }
+    *slots[i] = v->as_number();
+  }
+  const Json* legs = j.find("legs_mm");
+  if (legs == nullptr || legs->type() != Json::Type::array || legs->items().size() != 3) {
+    *error = json_path + ": \"legs_mm\" must be an array of 3 numbers [h1, h2, h3]";
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (!legs->items()[static_cast<std::size_t>(i)].is_number()) {
+      *error = json_path + ": \"legs_mm\" must be an array of 3 numbers [h1, h2, h3]";
+      return false;
+    }
+    s.legs_mm[static_cast<std::size_t>(i)] = legs->items()[static_cast<std::size_t>(i)].as_number();
+  }
+  const Json* truth = j.find("truth");
+  if (truth != nullptr && truth->type() != Json::Type::object) {
+    *error = json_path + ": \"truth\" must be an object";
+    return false;
+  }
+  *state = s;
+  if (all != nullptr) *all = std::move(j);
+  return true;
+}
+
+bool write_sidecar(const std::string& json_path, const Json& sidecar, std::string* error) {
+  const std::string text = sidecar.dump() + "\n";
+  return write_file(json_path, text.data(), text.size(), error);
+}
+
+}  // namespace sim
+}  // namespace turf

@@ -1,0 +1,30 @@
+// Frame files on disk (host only): NAME.pam (docs/formats.md) through the
+// core's heap-free parser, and the optional NAME.json beside it.
+#ifndef TURF_SIM_FRAME_FILES_HPP
+#define TURF_SIM_FRAME_FILES_HPP
+
+#include <string>
+
+#include "sim/json.hpp"
+#include "sim/render.hpp"
+#include "turf/frame.hpp"
+
+namespace turf {
+namespace sim {
+
+// NAME.pam -> NAME.json
+std::string sidecar_path(const std::string& pam_path);
+
+// Each returns false with a message naming the file and what is wrong.
+bool read_frame(const std::string& pam_path, Frame* frame, std::string* error);
+bool write_frame(const std::string& pam_path, const Frame& frame, std::string* error);
+
+// The side file: the camera state (tilt_deg, pan_deg, roll_deg, legs_mm) is
+// required; everything else (camera model, truth, ...) is kept as given.
+bool read_sidecar(const std::string& json_path, CameraState* state, Json* all, std::string* error);
+bool write_sidecar(const std::string& json_path, const Json& sidecar, std::string* error);
+
+}  // namespace sim
+}  // namespace turf
+
+#endif  // TURF_SIM_FRAME_FILES_HPP

@@ -1,0 +1,114 @@
+// The synthetic camera (host only): renders a frame the way the ERS-1100's
+// camera would see the world, with its ground truth. Rays come from the
+// reference camera geometry (src/reference/camera_geometry.hpp), so the
+// camera model is the one the library measures with.
+#ifndef TURF_SIM_RENDER_HPP
+#define TURF_SIM_RENDER_HPP
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reference/camera_geometry.hpp"
+#include "sim/json.hpp"
+#include "sim/world.hpp"
+#include "turf/frame.hpp"
+
+namespace turf {
+namespace sim {
+
+// The camera's state: head angles (deg) and leg heights (mm, or a posture).
+struct CameraState {
+  double tilt_deg = 0, pan_deg = 0, roll_deg = 0;
+  std::array<double, 3> legs_mm{{80, 75, 125}};
+};
+
+// The camera's imperfections, each a named knob (docs/synthetic_camera.md).
+struct RenderSettings {
+  double y_noise = 3.0;            // sd of the noise added to Y, levels
+  double uv_noise = 2.0;           // sd of the noise added to U and V, levels
+  double cdt_error_rate = 0.002;   // fraction of pixels whose C byte has one bit flipped
+  double leg_error_sd_mm = 1.5;    // actual leg heights: the posture's + N(0, sd) ...
+  double leg_error_max_mm = 3.0;   // ... clipped to +-max (the thesis: "2-3 mm")
+  double head_noise_sd_deg = 0.1;  // head encoder noise: actual = reading + N(0, sd)
+  CameraKind camera = CameraKind::pinhole;
+
+  static RenderSettings thesis_conditions() { return RenderSettings{}; }
+  static RenderSettings clean();  // no noise, no CDT errors, exact legs and angles
+  Json to_json() const;
+};
+
+// One line edge (or a wall's foot) as it appears: its (lambda, zeta) in the
+// robot frame (thesis eq. 4.3.9-4.3.10) and its image segment.
+struct TruthEdge {
+  std::string which;  // "centre", "near edge", "far edge", or "base" for a wall
+  double lambda_mm, zeta_deg;
+  bool in_image;
+  std::array<double, 4> segment;  // x0, y0, x1, y1 in pixels, clipped to the image
+};
+
+struct TruthLine {
+  int j;  // 1..11, the thesis's numbering
+  std::string name, kind;
+  std::vector<TruthEdge> edges;
+};
+
+struct TruthRobot {
+  Pose pose;
+  Team team;
+  std::array<double, 2> contact_field_mm;  // nearest point of its footprint, field frame
+  std::array<double, 2> contact_robot_mm;  // the same in the observer's robot frame
+  bool contact_in_image;
+  std::array<double, 2> contact_pixel;
+};
+
+struct TruthLandmark {
+  std::string name;
+  std::array<double, 2> pixel;  // where the middle of its two colours projects
+};
+
+struct Truth {
+  Pose pose;
+  CameraState actual;  // the head angles and legs the frame was rendered with
+  std::vector<TruthLine> lines;
+  std::vector<TruthRobot> robots;
+  std::vector<TruthLandmark> landmarks;
+  bool ball_in_image = false;
+  std::array<double, 2> ball_pixel{{0, 0}};
+  Json to_json() const;
+};
+
+struct RenderRequest {
+  Pose pose;
+  CameraState reading;  // what the robot's encoders and posture table say
+  SceneSpec scene;
+  RenderSettings settings;
+  std::uint64_t seed = 1;
+};
+
+struct RenderStats {
+  int exact_pixels = 0;       // floor pixels averaged exactly (lines vs carpet)
+  int uniform_pixels = 0;     // 4x4 samples all on one material
+  int supersampled_pixels = 0;  // edge pixels averaged over 8x8 samples
+};
+
+// Renders; fails (with a message) when the camera state is impossible.
+bool render(const RenderRequest& request, Frame* frame, Truth* truth, std::string* error,
+            RenderStats* stats = nullptr);
+
+// The side file of a rendered frame: the camera state as read, the camera
+// model, the settings, and the truth.
+Json sidecar_json(const RenderRequest& request, const Truth& truth);
+
+// The coverage of painted line in the pixel (col, row) when all of it sees
+// the field's floor, exactly (the projective image of the pixel's footprint
+// clipped to the lines); false when a corner of the pixel misses the floor.
+bool floor_line_coverage(const World& world, const ref::Transform& transform, const Pose& pose, CameraKind kind,
+                         int col, int row, double* coverage);
+
+}  // namespace sim
+}  // namespace turf
+
+#endif  // TURF_SIM_RENDER_HPP

@@ -1,0 +1,349 @@
+// The synthetic camera (src/sim): exact area averages at painted-line edges,
+// ground truth consistent with the reference geometry, determinism, and the
+// camera-effect knobs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "reference/camera_geometry.hpp"
+#include "sim/colors.hpp"
+#include "sim/corpus.hpp"
+#include "sim/render.hpp"
+
+namespace turf {
+namespace sim {
+namespace {
+
+RenderRequest line400(double tilt, double pan, const RenderSettings& settings) {
+  RenderRequest r;
+  r.pose = Pose{-550, 0, -150};
+  r.reading = CameraState{tilt, pan, 0, {{80, 75, 125}}};
+  r.settings = settings;
+  r.seed = 7;
+  return r;
+}
+
+ref::Transform actual_transform(const Truth& truth) {
+  const auto q16 = [](double d) { return static_cast<std::int32_t>(std::floor(d * 65536.0 + 0.5)); };
+  const auto q4 = [](double mm) { return static_cast<mm_q4>(std::floor(mm * 16 + 0.5)); };
+  ref::Transform t{};
+  const HeadAngles head = head_angles_from_deg_q16(q16(truth.actual.tilt_deg), q16(truth.actual.pan_deg),
+                                                   q16(truth.actual.roll_deg));
+  const LegHeights legs{q4(truth.actual.legs_mm[0]), q4(truth.actual.legs_mm[1]), q4(truth.actual.legs_mm[2])};
+  EXPECT_EQ(ref::camera_transform(kErs1100, head, legs, &t), Status::ok);
+  return t;
+}
+
+// The image of a floor line n . p = rho (field frame) as a x + b y = c in
+// pixels, through the two farthest-apart points of it in front of the lens
+// (among points 100 mm apart), projected with the reference geometry.
+void image_line(const ref::Transform& t, const Pose& pose, double nx, double ny, double rho, double* a, double* b,
+                double* c) {
+  const double off = nx * pose.x_mm + ny * pose.y_mm - rho;
+  const double fx = pose.x_mm - off * nx, fy = pose.y_mm - off * ny;  // foot of the perpendicular
+  double px[2] = {0, 0}, py[2] = {0, 0};
+  bool first = true;
+  for (double s = -3000; s <= 3000; s += 100) {
+    double xr = 0, yr = 0, x = 0, y = 0;
+    field_to_robot(pose, fx - s * ny, fy + s * nx, &xr, &yr);
+    const double p[3] = {xr, yr, 0};
+    if (ref::project(t, kErs1100Camera, CameraKind::pinhole, p, &x, &y) != Status::ok) continue;
+    if (first) {
+      px[0] = x;
+      py[0] = y;
+      first = false;
+    }
+    px[1] = x;
+    py[1] = y;
+  }
+  ASSERT_FALSE(first);
+  *a = py[1] - py[0];
+  *b = px[0] - px[1];
+  *c = *a * px[0] + *b * py[0];
+}
+
+// Area of the unit pixel square around (col, row) on the white side of both
+// image lines (a x + b y <= c after orienting each), by exact polygon
+// clipping in the image: independent of the renderer, which clips the
+// pixel's footprint on the floor instead.
+double strip_area(int col, int row, const double (&lines)[2][3]) {
+  std::vector<std::array<double, 2>> poly = {
+      {col - 0.5, row - 0.5}, {col + 0.5, row - 0.5}, {col + 0.5, row + 0.5}, {col - 0.5, row + 0.5}};
+  for (const auto& l : lines) {
+    std::vector<std::array<double, 2>> out;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const auto& p = poly[i];
+      const auto& q = poly[(i + 1) % poly.size()];
+      const double fp = l[0] * p[0] + l[1] * p[1] - l[2], fq = l[0] * q[0] + l[1] * q[1] - l[2];
+      if (fp <= 0) out.push_back(p);
+      if ((fp < 0 && fq > 0) || (fp > 0 && fq < 0)) {
+        const double t = fp / (fp - fq);
+        out.push_back({p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])});
+      }
+    }
+    poly = out;
+  }
+  double area = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const auto& p = poly[i];
+    const auto& q = poly[(i + 1) % poly.size()];
+    area += p[0] * q[1] - q[0] * p[1];
+  }
+  return std::fabs(area) / 2;
+}
+
+// Every sample of the pixel (corners and a 5 x 5 grid) sees the field's floor.
+bool floor_pixel(const World& world, const ref::Transform& t, const Pose& pose, int col, int row) {
+  const double th = pose.theta_deg * M_PI / 180;
+  double lx = 0, ly = 0;
+  robot_to_field(pose, t.t[0][3], t.t[1][3], &lx, &ly);
+  const Vec3 lens{lx, ly, t.t[2][3]};
+  for (int i = 0; i <= 4; ++i) {
+    for (int j = 0; j <= 4; ++j) {
+      double u = 0, v = 0;
+      ref::camera_ray(kErs1100Camera, CameraKind::pinhole, col - 0.5 + i / 4.0, row - 0.5 + j / 4.0, &u, &v);
+      const double r[3] = {t.t[0][0] + t.t[0][1] * u + t.t[0][2] * v, t.t[1][0] + t.t[1][1] * u + t.t[1][2] * v,
+                           t.t[2][0] + t.t[2][1] * u + t.t[2][2] * v};
+      const Vec3 d{r[0] * std::sin(th) + r[1] * std::cos(th), -r[0] * std::cos(th) + r[1] * std::sin(th), r[2]};
+      if (!world.intersect(lens, d).on_field) return false;
+    }
+  }
+  return true;
+}
+
+TEST(SyntheticCamera, LineEdgePixelsAreTrueAreaAverages) {
+  const Yuv carpet = material_colour(Material::carpet), white = material_colour(Material::painted_line);
+  double worst = 0;
+  int edge_pixels = 0;
+  for (double tilt : {-30.0, -10.0}) {
+    for (double pan : {-20.0, 25.0}) {
+      const RenderRequest req = line400(tilt, pan, RenderSettings::clean());
+      Frame frame{};
+      Truth truth;
+      std::string error;
+      ASSERT_TRUE(render(req, &frame, &truth, &error)) << error;
+      const ref::Transform t = actual_transform(truth);
+      // Penalty line 1 is x = -950 (n = (-1, 0), rho = 950), 25 mm wide.
+      double lines[2][3];
+      for (int e = 0; e < 2; ++e) image_line(t, req.pose, -1, 0, 950 + (e ? 12.5 : -12.5), &lines[e][0], &lines[e][1], &lines[e][2]);
+      // Orient each line so that the image of the centre line is inside.
+      double cx = 0, cy = 0, xr = 0, yr = 0;
+      field_to_robot(req.pose, -950, 0, &xr, &yr);
+      const double centre[3] = {xr, yr, 0};
+      ASSERT_EQ(ref::project(t, kErs1100Camera, CameraKind::pinhole, centre, &cx, &cy), Status::ok);
+      for (auto& l : lines) {
+        if (l[0] * cx + l[1] * cy - l[2] > 0) {
+          for (double& v : l) v = -v;
+        }
+      }
+      const World world(req.scene);
+      for (int row = 0; row < kImageHeight; ++row) {
+        for (int col = 0; col < kImageWidth; ++col) {
+          const double exact = strip_area(col, row, lines);
+          if (exact <= 0.01 || exact >= 0.99 || !floor_pixel(world, t, req.pose, col, row)) continue;
+          const double from_luminance = (frame.y[row][col] - carpet.y) / (white.y - carpet.y);
+          worst = std::fmax(worst, std::fabs(from_luminance - exact));
+          ++edge_pixels;
+        }
+      }
+    }
+  }
+  std::printf("  %d painted-line edge pixels: worst |white fraction from Y - exact area| = %.4f (allowed 1/64)\n",
+              edge_pixels, worst);
+  EXPECT_GT(edge_pixels, 100);
+  EXPECT_LE(worst, 1.0 / 64);
+}
+
+// Every truth edge's image segment, sampled and taken back to the field
+// through the reference geometry with the actual camera, lies on that edge.
+TEST(SyntheticCamera, TruthSegmentsProjectOntoTheirEdges) {
+  const std::vector<CorpusFrame> corpus = corpus_frames(3, RenderSettings::thesis_conditions());
+  double worst = 0;
+  int samples = 0, edges = 0;
+  for (std::size_t i = 0; i < corpus.size(); i += 137) {  // 20 frames, every scenario
+    Frame frame{};
+    Truth truth;
+    std::string error;
+    ASSERT_TRUE(render(corpus[i].request, &frame, &truth, &error)) << error;
+    const ref::Transform t = actual_transform(truth);
+    for (const TruthLine& line : truth.lines) {
+      for (const TruthEdge& e : line.edges) {
+        if (!e.in_image) continue;
+        ++edges;
+        // The edge in the robot frame: points p with p . n = lambda, n the
+        // direction of its foot of the perpendicular (eq. 4.3.9-4.3.10).
+        const double z = e.zeta_deg * M_PI / 180, nx = -std::sin(z), ny = std::cos(z);
+        for (int k = 0; k <= 10; ++k) {
+          const double x = e.segment[0] + (e.segment[2] - e.segment[0]) * k / 10.0;
+          const double y = e.segment[1] + (e.segment[3] - e.segment[1]) * k / 10.0;
+          double gx = 0, gy = 0;
+          const Status s = ref::ground_point(t, kErs1100Camera, CameraKind::pinhole, x, y, &gx, &gy);
+          if (s != Status::ok) continue;  // an end on the horizon
+          worst = std::fmax(worst, std::fabs(gx * nx + gy * ny - e.lambda_mm));
+          ++samples;
+        }
+      }
+    }
+  }
+  std::printf("  %d truth edges, %d points: worst distance from the edge %.2e mm (allowed 2 mm)\n", edges, samples,
+              worst);
+  EXPECT_GT(edges, 50);
+  EXPECT_LE(worst, 2.0);
+}
+
+TEST(SyntheticCamera, SameSeedSameBytes) {
+  const std::vector<CorpusFrame> a = corpus_frames(11, RenderSettings::thesis_conditions());
+  const std::vector<CorpusFrame> b = corpus_frames(11, RenderSettings::thesis_conditions());
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_GE(a.size(), 2000u);
+  for (std::size_t i = 0; i < a.size(); i += 677) {
+    Frame fa{}, fb{};
+    Truth ta, tb;
+    std::string error;
+    ASSERT_TRUE(render(a[i].request, &fa, &ta, &error));
+    ASSERT_TRUE(render(b[i].request, &fb, &tb, &error));
+    EXPECT_EQ(a[i].name, b[i].name);
+    EXPECT_EQ(std::memcmp(&fa, &fb, sizeof fa), 0) << a[i].name;
+    EXPECT_EQ(sidecar_json(a[i].request, ta).dump(), sidecar_json(b[i].request, tb).dump()) << a[i].name;
+  }
+  // Another seed, other noise.
+  RenderRequest r = a[0].request;
+  r.seed += 1;
+  Frame f0{}, f1{};
+  Truth t0, t1;
+  std::string error;
+  ASSERT_TRUE(render(a[0].request, &f0, &t0, &error));
+  ASSERT_TRUE(render(r, &f1, &t1, &error));
+  EXPECT_NE(std::memcmp(&f0, &f1, sizeof f0), 0);
+}
+
+// The scenarios put the thesis's features where the thesis had them.
+TEST(SyntheticCamera, ScenarioTruthMatchesTheSetUps) {
+  const auto lambda_zeta = [](const Truth& t, const char* name, double* lambda, double* zeta) {
+    for (const TruthLine& l : t.lines) {
+      if (l.name == name) {
+        *lambda = l.edges[0].lambda_mm;
+        *zeta = l.edges[0].zeta_deg;
+        return true;
+      }
+    }
+    return false;
+  };
+  int checked = 0;
+  for (const CorpusFrame& f : corpus_frames(5, RenderSettings::clean())) {
+    if (f.name != "line400_t-15_p+00" && f.name != "touch_d0700_t+15_p+00" && f.name != "robot_d0500_t-15_p+00") {
+      continue;
+    }
+    Frame frame{};
+    Truth truth;
+    std::string error;
+    ASSERT_TRUE(render(f.request, &frame, &truth, &error));
+    double lambda = 0, zeta = 0;
+    if (f.scenario == "line400") {
+      ASSERT_TRUE(lambda_zeta(truth, "penalty line 1", &lambda, &zeta));
+      EXPECT_NEAR(lambda, 400, 1e-6);
+      EXPECT_NEAR(zeta, -30, 1e-6);
+    } else if (f.scenario == "touch") {
+      ASSERT_TRUE(lambda_zeta(truth, "touch line 1", &lambda, &zeta));
+      EXPECT_NEAR(lambda, 700, 1e-6);
+      EXPECT_NEAR(zeta, 0, 1e-6);
+      for (const TruthLine& l : truth.lines) EXPECT_NE(l.kind, "line") << "the thesis removed the painted lines";
+    } else {
+      ASSERT_EQ(truth.robots.size(), 1u);
+      EXPECT_NEAR(truth.robots[0].contact_robot_mm[1], 500, 1e-6);
+      EXPECT_TRUE(truth.robots[0].contact_in_image);
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
+TEST(SyntheticCamera, KnobsDoWhatTheySay) {
+  RenderRequest req = line400(-30, 0, RenderSettings::clean());
+  Frame clean{};
+  Truth t_clean;
+  std::string error;
+  ASSERT_TRUE(render(req, &clean, &t_clean, &error));
+  EXPECT_EQ(t_clean.actual.tilt_deg, -30.0) << "--clean: the encoders are exact";
+  EXPECT_EQ(t_clean.actual.legs_mm[0], 80.0) << "--clean: the legs are the table's";
+  // Far from the line, a clean carpet pixel is exactly the carpet's colour.
+  EXPECT_EQ(clean.y[59][0], 63);
+  EXPECT_EQ(clean.c[59][0], kCdtDarkGreen);
+
+  req.settings = RenderSettings::thesis_conditions();
+  double sum = 0, sum2 = 0;
+  int carpet = 0, flipped = 0;
+  Truth t;
+  Frame noisy{};
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    req.seed = seed;
+    ASSERT_TRUE(render(req, &noisy, &t, &error));
+    for (double h : t.actual.legs_mm) EXPECT_LE(std::fabs(h - 100), 50);
+    EXPECT_LE(std::fabs(t.actual.legs_mm[0] - 80), 3.0);
+    EXPECT_LE(std::fabs(t.actual.legs_mm[2] - 125), 3.0);
+    for (int row = 40; row < 60; ++row) {
+      for (int col = 0; col < 88; ++col) {
+        if (clean.y[row][col] != 63 || clean.c[row][col] != kCdtDarkGreen) continue;
+        const double d = noisy.y[row][col] - 63.0;
+        sum += d;
+        sum2 += d * d;
+        ++carpet;
+        // The noise keeps carpet inside its CDT box; a different C byte is a
+        // misclassification.
+        if (noisy.c[row][col] != kCdtDarkGreen) ++flipped;
+      }
+    }
+  }
+  const double sd = std::sqrt(sum2 / carpet - (sum / carpet) * (sum / carpet));
+  const double rate = static_cast<double>(flipped) / carpet;
+  std::printf("  Y noise sd %.2f (knob 3), CDT errors %.4f (knob 0.002) over %d carpet pixels\n", sd, rate, carpet);
+  EXPECT_NEAR(sd, 3.0, 0.3);
+  EXPECT_GT(rate, 0.0005);
+  EXPECT_LT(rate, 0.006);
+}
+
+// The thesis's failure case: someone in dark green behind the wall shows up
+// in the C-image as carpet above the wall.
+TEST(SyntheticCamera, GreenPersonBehindTheWall) {
+  RenderRequest req;
+  req.pose = Pose{-300, 300, 90};  // facing touch line 1, the person behind it
+  req.reading = CameraState{0, 0, 0, {{80, 80, 113}}};
+  req.settings = RenderSettings::clean();
+  req.scene.clutter = 0;
+  int green_above = 0;
+  for (bool person : {false, true}) {
+    req.scene.green_person = person;
+    Frame f{};
+    Truth t;
+    std::string error;
+    ASSERT_TRUE(render(req, &f, &t, &error));
+    int count = 0;
+    for (int row = 0; row < 10; ++row) {
+      for (int col = 0; col < 88; ++col) count += (f.c[row][col] & kCdtDarkGreen) ? 1 : 0;
+    }
+    if (!person) {
+      EXPECT_EQ(count, 0) << "no dark green above the wall without the person";
+    }
+    green_above = count;
+  }
+  EXPECT_GT(green_above, 50);
+}
+
+TEST(SyntheticCamera, ImpossibleCameraStatesAreRefused) {
+  RenderRequest req = line400(80, 0, RenderSettings::clean());  // tilt beyond the joint range
+  Frame f{};
+  Truth t;
+  std::string error;
+  EXPECT_FALSE(render(req, &f, &t, &error));
+  EXPECT_NE(error.find("joint_out_of_range"), std::string::npos) << error;
+  req = line400(-10, 0, RenderSettings::clean());
+  req.reading.legs_mm = {{200, 100, 80}};
+  EXPECT_FALSE(render(req, &f, &t, &error));
+  EXPECT_NE(error.find("impossible_posture"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace turf
