@@ -7,7 +7,7 @@
 #   make check-core    core purity: no heap, libm, libgcc helpers, FPU, constructors, globals
 #   make bench         Google Benchmark on the host and, under qemu, for mipsel
 #   make cycles        the cycle counter's self-test and the VR4300 cycle report
-#   make demo          the main job (for now: the numerics accuracy table)
+#   make demo          the main job: numerics, the thesis's error analysis, a synthetic frame
 #   make numerics-table  the markdown table of docs/numerics.md (errors and cycles)
 #   make plots         the figures of docs/geometry.md (thesis Fig. 5.1-5.3)
 #
@@ -202,8 +202,19 @@ pictures: build/host/turf
 	  echo "docs/figures/sim_$$name.png"; done
 
 # ------------------------------------------------------------ main job
+# What turf does so far: its integer numerics against libm, the thesis's
+# error analysis reproduced, and one synthetic frame of the Table 5.1 scene.
 demo: build/host/turf
+	@echo "== integer numerics against libm (docs/numerics.md)"
 	@build/host/turf numerics
+	@echo "== thesis Fig. 5.1-5.3: where the errors stay within 10% of the distance (docs/geometry.md)"
+	@build/host/turf error-analysis --ten-percent
+	@echo "== a synthetic frame: the Table 5.1 scene, d = 100 mm (docs/synthetic_camera.md)"
+	@mkdir -p build/demo
+	@build/host/turf render --pose -550,0,180 --tilt -15 --pan 0 --roll 0 --posture forward2 \
+	  --robot -795,185,90,red --robot -795,-115,90,blue --seed 1 -o build/demo/table51.pam --png build/demo/table51.png
+	@echo "   picture: build/demo/table51.png; the image point at the centre of the frame is on the field at:"
+	@build/host/turf ground --tilt -15 --pan 0 --roll 0 --posture forward2 43.5 29.5
 
 clean:
 	rm -rf build
