@@ -237,15 +237,20 @@ Hit World::intersect(const Vec3& o, const Vec3& d) const {
     const double disc = b * b - a * cc;
     if (disc >= 0) take((-b - std::sqrt(disc)) / a, Material::ball);
   }
-  // Boxes: robots' parts (behind a bounding-sphere test per robot) and clutter.
-  std::vector<bool> robot_near(robot_centres_.size(), false);
-  for (std::size_t r = 0; r < robot_centres_.size(); ++r) {
-    const Vec3 oc = o - robot_centres_[r];
-    const double a = dot(d, d), b = dot(oc, d), cc = dot(oc, oc) - 175.0 * 175.0;  // encloses every part
-    robot_near[r] = b * b - a * cc >= 0;
-  }
+  // Boxes: robots' parts (behind a bounding-sphere test per robot: a robot's
+  // parts are consecutive) and clutter.
+  int sphere_robot = -1;
+  bool sphere_hit = false;
   for (const Box& box : boxes_) {
-    if (box.robot >= 0 && !robot_near[static_cast<std::size_t>(box.robot)]) continue;
+    if (box.robot >= 0) {
+      if (box.robot != sphere_robot) {
+        sphere_robot = box.robot;
+        const Vec3 oc = o - robot_centres_[static_cast<std::size_t>(box.robot)];
+        const double a = dot(d, d), b = dot(oc, d), cc = dot(oc, oc) - 175.0 * 175.0;  // encloses every part
+        sphere_hit = b * b - a * cc >= 0;
+      }
+      if (!sphere_hit) continue;
+    }
     // The ray in the box's frame (rotated by -yaw about its centre).
     const double px = o.x - box.cx, py = o.y - box.cy;
     const double lox = px * box.cos_yaw + py * box.sin_yaw, loy = -px * box.sin_yaw + py * box.cos_yaw;
