@@ -1,6 +1,7 @@
 # turf: one Makefile for everything (GNU make). See README.md.
 #
-#   make               host build: libturf.a (core), libturf_ref.a (reference), the turf CLI
+#   make               host build: libturf.a (core), libturf_ref.a (reference),
+#                      libturf_sim.a (synthetic camera), the turf CLI
 #   make test          check-core, the cycle counter's self-test, the CLI's contract, then
 #                      GoogleTest on the host and under qemu-user for mipsel and mips;
 #                      ends "N passed, M failed"
@@ -10,6 +11,7 @@
 #   make demo          the main job: numerics, the thesis's error analysis, a synthetic frame
 #   make numerics-table  the markdown table of docs/numerics.md (errors and cycles)
 #   make plots         the figures of docs/geometry.md (thesis Fig. 5.1-5.3)
+#   make pictures      the example frames of docs/synthetic_camera.md
 #
 # Out-of-tree builds in build/host, build/mipsel, build/mips; incremental
 # (dependency files from -MMD). Cross tools are installed on first use by
@@ -71,14 +73,9 @@ build/$(1)/%.o: %.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
 	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(SIDE_CXXFLAGS) -MMD -MP -c $$< -o $$@
 
 build/$(1)/libturf.a: $(call objs,$(1),$(CORE_SRC))
-	@rm -f $$@
-	$$(AR_$(1)) rcs $$@ $$^
-
 build/$(1)/libturf_ref.a: $(call objs,$(1),$(REF_SRC))
-	@rm -f $$@
-	$$(AR_$(1)) rcs $$@ $$^
-
 build/$(1)/libturf_sim.a: $(call objs,$(1),$(SIM_SRC))
+build/$(1)/libturf.a build/$(1)/libturf_ref.a build/$(1)/libturf_sim.a:
 	@rm -f $$@
 	$$(AR_$(1)) rcs $$@ $$^
 
