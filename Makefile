@@ -154,12 +154,12 @@ numerics-table: build/host/turf build/mipsel/cycle_harness build/host/cyclecount
 	@build/host/turf numerics --markdown --cycles build/numerics-cycles.tsv
 
 # ------------------------------------------------------------ benchmarks
-build/host/turf_bench: $(call objs,host,$(BENCH_SRC)) build/host/libturf.a
+build/host/turf_bench: $(call objs,host,$(BENCH_SRC)) build/host/libturf_ref.a build/host/libturf.a
 	$(CXX_host) -o $@ $^ -lbenchmark -pthread
 
 # Debian ships Google Benchmark for mipsel as a shared library only (multiarch),
 # so this one program is dynamic; -no-pie because the core is not PIC.
-build/mipsel/turf_bench: $(call objs,mipsel,$(BENCH_SRC)) build/mipsel/libturf.a | setup-bench
+build/mipsel/turf_bench: $(call objs,mipsel,$(BENCH_SRC)) build/mipsel/libturf_ref.a build/mipsel/libturf.a | setup-bench
 	$(CXX_mipsel) $(TARGET_FLAGS_mipsel) -no-pie -o $@ $^ -L/usr/lib/mipsel-linux-gnu \
 	  -Wl,-rpath-link,/usr/lib/mipsel-linux-gnu -Wl,--no-warn-mismatch -lbenchmark -pthread
 
