@@ -58,7 +58,8 @@ constexpr std::int32_t round_shift32(std::int32_t v, int shift) noexcept {
   return (v + (std::int32_t{1} << (shift - 1))) >> shift;
 }
 
-// a * b / 2^30 rounded, for q30 operands. A single 32x32->64 MULT on the
+// a * b / 2^30 rounded, for q30 operands, or a q30 factor times a value of
+// any format (the result keeps that format). A single 32x32->64 MULT on the
 // target. The caller guarantees the rounded result fits int32 (true whenever
 // |a| <= 2^30 or |b| <= 2^30, i.e. one factor is at most 1.0 in magnitude).
 constexpr q30 mul_q30(q30 a, q30 b) noexcept {

@@ -8,11 +8,6 @@ namespace turf {
 
 namespace {
 
-// a * b for q30 operands, or q30 times mm_q16, rounded to b's format.
-constexpr std::int32_t mul30(std::int32_t a, std::int32_t b) noexcept {
-  return static_cast<std::int32_t>(round_shift(std::int64_t{a} * b, kQ30Shift));
-}
-
 // a0 b0 + a1 b1 + a2 b2 with a in q30, summed exactly in 64 bits, rounded once.
 // |sum| < 3 * 2^61 for |a|, |b| <= 2^31: no overflow.
 constexpr std::int32_t dot3(const q30 (&a)[3], std::int32_t b0, std::int32_t b1, std::int32_t b2) noexcept {
@@ -76,16 +71,16 @@ Status camera_transform(const RobotConstants& robot, const HeadAngles& head, con
   // bodyTcam = Rot_y(tilt) Trans(l4, 0, l3) * Rot_z(pan) Trans(0, 0, l2) * Rot_x(roll) Trans(l1, 0, 0)
   // (eq. 3.4.1). Rotation: Rt Rp Rr; position: Rt (Rp (l1, 0, 0) + (0, 0, l2)) + (l4, 0, l3).
   const SinCos t = sincos_q30(head.tilt), p = sincos_q30(head.pan), r = sincos_q30(head.roll);
-  const q30 tp[3][3] = {{mul30(t.cos, p.cos), -mul30(t.cos, p.sin), -t.sin},
+  const q30 tp[3][3] = {{mul_q30(t.cos, p.cos), -mul_q30(t.cos, p.sin), -t.sin},
                         {p.sin, p.cos, 0},
-                        {mul30(t.sin, p.cos), -mul30(t.sin, p.sin), t.cos}};
+                        {mul_q30(t.sin, p.cos), -mul_q30(t.sin, p.sin), t.cos}};
   q30 cam[3][3];
   for (int i = 0; i < 3; ++i) {
     cam[i][0] = tp[i][0];
     cam[i][1] = static_cast<q30>(round_shift(std::int64_t{r.cos} * tp[i][1] + std::int64_t{r.sin} * tp[i][2], 30));
     cam[i][2] = static_cast<q30>(round_shift(std::int64_t{r.cos} * tp[i][2] - std::int64_t{r.sin} * tp[i][1], 30));
   }
-  const mm_q16 v0 = mul30(p.cos, robot.l1), v1 = mul30(p.sin, robot.l1);
+  const mm_q16 v0 = mul_q30(p.cos, robot.l1), v1 = mul_q30(p.sin, robot.l1);
   const mm_q16 pos[3] = {
       static_cast<mm_q16>(round_shift(std::int64_t{t.cos} * v0 - std::int64_t{t.sin} * robot.l2, 30)) + robot.l4,
       v1,

@@ -17,7 +17,7 @@ namespace series {
 
 constexpr std::uint64_t kOneQ62 = std::uint64_t{1} << 62;
 constexpr std::uint64_t kPiOver4Q62 = 3622009729038561421u;     // pi / 4
-constexpr std::uint64_t kPiOver2Q62 = 2 * kPiOver4Q62;            // pi / 2 (exact double)
+constexpr std::uint64_t kPiOver2Q62 = 2 * kPiOver4Q62;            // pi / 2 (twice pi/4: no new rounding)
 constexpr std::uint64_t kTwoOverPiQ62 = 2935890503282001226u;   // 2 / pi
 constexpr std::uint64_t kLn2Q62 = 3196577161300663915u;         // ln 2
 constexpr std::uint64_t kInvSqrt2Q62 = 3260954456333195553u;    // 1 / sqrt 2

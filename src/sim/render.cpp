@@ -73,18 +73,10 @@ struct Rig {
   }
 };
 
-bool make_rig(const CameraState& actual, const Pose& pose, CameraKind kind, Rig* rig, std::string* error) {
-  const Status s = ref::camera_transform(kErs1100, head_angles(actual), leg_heights(actual), &rig->t);
-  if (s != Status::ok) {
-    *error = std::string("impossible camera state: ") + status_name(s);
-    return false;
-  }
-  rig->pose = pose;
-  rig->kind = kind;
+Rig make_rig(const ref::Transform& transform, const Pose& pose, CameraKind kind) {
   double lx = 0, ly = 0;
-  robot_to_field(pose, rig->t.t[0][3], rig->t.t[1][3], &lx, &ly);
-  rig->lens = Vec3{lx, ly, rig->t.t[2][3]};
-  return true;
+  robot_to_field(pose, transform.t[0][3], transform.t[1][3], &lx, &ly);
+  return Rig{transform, pose, kind, Vec3{lx, ly, transform.t[2][3]}};
 }
 
 // Sutherland-Hodgman: keep the part of a polygon where a x + b y <= c.
@@ -344,12 +336,9 @@ Json RenderSettings::to_json() const {
       .set("head_noise_sd_deg", Json::number(head_noise_sd_deg));
 }
 
-bool floor_line_coverage(const World& world, const ref::Transform& transform, const Pose& pose, CameraKind kind,
-                         int col, int row, double* coverage) {
-  Rig rig{transform, pose, kind, {}};
-  double lx = 0, ly = 0;
-  robot_to_field(pose, transform.t[0][3], transform.t[1][3], &lx, &ly);
-  rig.lens = Vec3{lx, ly, transform.t[2][3]};
+namespace {
+
+bool line_coverage(const World& world, const Rig& rig, int col, int row, double* coverage) {
   // The pixel's footprint on the floor: its four corners' rays.
   std::vector<Vec3> quad;
   const double cs[4][2] = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
@@ -377,6 +366,13 @@ bool floor_line_coverage(const World& world, const ref::Transform& transform, co
   return true;
 }
 
+}  // namespace
+
+bool floor_line_coverage(const World& world, const ref::Transform& transform, const Pose& pose, CameraKind kind,
+                         int col, int row, double* coverage) {
+  return line_coverage(world, make_rig(transform, pose, kind), col, row, coverage);
+}
+
 bool render(const RenderRequest& req, Frame* frame, Truth* truth, std::string* error, RenderStats* stats) {
   const RenderSettings& knobs = req.settings;
   // The actual camera: the reading plus encoder noise, the legs off the table.
@@ -389,8 +385,13 @@ bool render(const RenderRequest& req, Frame* frame, Truth* truth, std::string* e
     const double e = knobs.leg_error_sd_mm * camera_rng.normal();
     h += std::max(-knobs.leg_error_max_mm, std::min(knobs.leg_error_max_mm, e));
   }
-  Rig rig{};
-  if (!make_rig(actual, req.pose, knobs.camera, &rig, error)) return false;
+  ref::Transform transform{};
+  const Status status = ref::camera_transform(kErs1100, head_angles(actual), leg_heights(actual), &transform);
+  if (status != Status::ok) {
+    *error = std::string("impossible camera state: ") + status_name(status);
+    return false;
+  }
+  const Rig rig = make_rig(transform, req.pose, knobs.camera);
   const World world(req.scene);
   RenderStats local{};
 
@@ -409,7 +410,7 @@ bool render(const RenderRequest& req, Frame* frame, Truth* truth, std::string* e
       }
       Yuv c{0, 0, 0};
       double coverage = 0;
-      if (all_floor && floor_line_coverage(world, rig.t, rig.pose, rig.kind, col, row, &coverage)) {
+      if (all_floor && line_coverage(world, rig, col, row, &coverage)) {
         const Yuv a = material_colour(Material::carpet), b = material_colour(Material::painted_line);
         c = Yuv{a.y + coverage * (b.y - a.y), a.u + coverage * (b.u - a.u), a.v + coverage * (b.v - a.v)};
         ++local.exact_pixels;
