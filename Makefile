@@ -25,9 +25,10 @@ include toolchain/host.mk toolchain/mipsel.mk toolchain/mips.mk
 GTEST_DIR := /usr/src/googletest/googletest
 CXXSTD := -std=c++17
 WARNINGS := -Wall -Wextra -Wconversion -Wshadow -Wdouble-promotion -Werror
-# The embedded core: integers only, no exceptions, no RTTI, no unwind tables.
+# The embedded core: integers only, no exceptions, no RTTI, no unwind tables;
+# no memset/memcpy calls made up from loops (it calls nothing outside itself).
 CORE_CXXFLAGS := $(CXXSTD) -O2 $(WARNINGS) -fno-exceptions -fno-rtti \
-  -fno-asynchronous-unwind-tables -fno-threadsafe-statics -Iinclude
+  -fno-asynchronous-unwind-tables -fno-threadsafe-statics -fno-tree-loop-distribute-patterns -Iinclude
 # Everything else (reference, tests, CLI, benchmarks): the standard library allowed.
 SIDE_CXXFLAGS := $(CXXSTD) -O2 $(WARNINGS) -Iinclude -Isrc -isystem $(GTEST_DIR)/include
 GTEST_CXXFLAGS := $(CXXSTD) -O2 -isystem $(GTEST_DIR)/include -I$(GTEST_DIR)

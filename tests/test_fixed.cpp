@@ -99,7 +99,10 @@ TEST(Status, EveryCodeHasADistinctName) {
                         Status::camera_vertical,
                         Status::bad_frame_header,
                         Status::wrong_frame_size,
-                        Status::truncated_frame};
+                        Status::truncated_frame,
+                        Status::no_segment,
+                        Status::out_of_range,
+                        Status::degenerate_segment};
   for (Status a : all) {
     ASSERT_NE(status_name(a), nullptr);
     for (Status b : all) {

@@ -28,6 +28,10 @@ enum class Status : std::uint8_t {
   bad_frame_header,   // not a TURF_YUVC PAM header
   wrong_frame_size,   // other dimensions than 88 x 60 x 4, or bytes after the pixels
   truncated_frame,    // fewer bytes than the pixels need
+  // walls and lines (lines.hpp)
+  no_segment,          // no peak, or too few points near it
+  out_of_range,        // no part of the segment meets the field within the range
+  degenerate_segment,  // the segment's endpoints meet the field at one point
 };
 
 // Stable lower-case name of a status ("ok", "division_by_zero", ...).

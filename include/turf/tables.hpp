@@ -19,6 +19,14 @@ struct HoughTrig {
 };
 extern const HoughTrig kHoughTrig;
 
+// The range of rho (whole pixels) over every point of the image, x in
+// [-0.5, 87.5] and y in [-0.5, 59.5], at every theta_m, with kHoughTrig and
+// the Hough's rounding (lines.hpp): the extremes of a linear function on a
+// rectangle are at its corners; tables.cpp checks them at compile time.
+constexpr int kHoughRhoMin = -87;
+constexpr int kHoughRhoMax = 106;
+constexpr int kHoughRhoCells = kHoughRhoMax - kHoughRhoMin + 1;
+
 }  // namespace turf
 
 #endif  // TURF_TABLES_HPP

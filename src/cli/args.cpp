@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "sim/frame_files.hpp"
+
 namespace turf {
 namespace cli {
 
@@ -97,6 +99,7 @@ OptionResult parse_camera_option(int argc, char** argv, int* i, CameraOptions* o
     const std::string c = has_value ? argv[++*i] : "";
     if (c == "pinhole" || c == "thesis") {
       o->kind = c == "pinhole" ? CameraKind::pinhole : CameraKind::thesis;
+      o->have_kind = true;
       return OptionResult::taken;
     }
     *error = "--camera is pinhole or thesis";
@@ -132,10 +135,80 @@ bool finish_camera_options(CameraOptions* o, Status* status, std::string* error)
   return true;
 }
 
-int fail(Status status, const std::string& message, bool usage) {
-  std::printf("{\"status\":%s,\"error\":%s}\n", json_string(status_name(status)).c_str(),
-              json_string(message).c_str());
+int fail(const std::string& status_name, const std::string& message, bool usage) {
+  std::printf("{\"status\":%s,\"error\":%s}\n", json_string(status_name).c_str(), json_string(message).c_str());
   return usage ? 2 : 1;
+}
+
+int fail(Status status, const std::string& message, bool usage) { return fail(status_name(status), message, usage); }
+
+bool camera_for_frame(const std::string& pam_path, CameraOptions* o, std::string* status, std::string* error) {
+  if (o->have_tilt || o->have_pan || o->have_roll || o->have_legs || o->posture != nullptr) {
+    Status s = Status::ok;
+    if (finish_camera_options(o, &s, error)) return true;
+    *status = status_name(s);
+    return false;
+  }
+  const std::string side = sim::sidecar_path(pam_path);
+  sim::CameraState state;
+  sim::Json all;
+  if (!sim::read_sidecar(side, &state, &all, error)) {
+    *status = "bad_side_file";
+    *error = "no camera state: give --tilt, --pan, --roll and --legs or --posture, or a side file (" + *error + ")";
+    return false;
+  }
+  o->tilt = state.tilt_deg;
+  o->pan = state.pan_deg;
+  o->roll = state.roll_deg;
+  for (int i = 0; i < 3; ++i) o->legs_mm[i] = state.legs_mm[static_cast<std::size_t>(i)];
+  o->have_tilt = o->have_pan = o->have_roll = o->have_legs = true;
+  const sim::Json* model = all.find("camera");
+  if (!o->have_kind && model != nullptr) {
+    if (model->type() != sim::Json::Type::string ||
+        (model->as_string() != "pinhole" && model->as_string() != "thesis")) {
+      *status = "bad_side_file";
+      *error = side + ": \"camera\" must be \"pinhole\" or \"thesis\"";
+      return false;
+    }
+    o->kind = model->as_string() == "pinhole" ? CameraKind::pinhole : CameraKind::thesis;
+  }
+  return true;
+}
+
+bool to_core_camera(const CameraOptions& o, HeadAngles* head, LegHeights* legs, std::string* error) {
+  if (!degrees_to_angle(o.tilt, &head->tilt) || !degrees_to_angle(o.pan, &head->pan) ||
+      !degrees_to_angle(o.roll, &head->roll)) {
+    *error = "head angles must be below 32768 deg in magnitude";
+    return false;
+  }
+  if (!millimetres_to_q4(o.legs_mm[0], &legs->h1) || !millimetres_to_q4(o.legs_mm[1], &legs->h2) ||
+      !millimetres_to_q4(o.legs_mm[2], &legs->h3)) {
+    *error = "leg heights out of range";
+    return false;
+  }
+  return true;
+}
+
+std::string camera_status_message(Status s) {
+  switch (s) {
+    case Status::joint_out_of_range: {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "head angles outside the joint ranges (tilt %d..%d, pan %d..%d, roll %d..%d deg)",
+                    kErs1100.tilt_min_deg, kErs1100.tilt_max_deg, kErs1100.pan_min_deg, kErs1100.pan_max_deg,
+                    kErs1100.roll_min_deg, kErs1100.roll_max_deg);
+      return buf;
+    }
+    case Status::impossible_posture: return "leg heights no body can have (1 - alpha^2 - beta^2 <= 0)";
+    case Status::invalid_argument: return "leg heights must be in (0, 400] mm";
+    case Status::outside_image: return "image point outside the 88x60 image (x in [-0.5, 87.5], y in [-0.5, 59.5])";
+    case Status::camera_below_ground: return "the camera is at or below the field";
+    case Status::ray_parallel: return "the ray through this pixel is parallel to the field";
+    case Status::behind_camera: return "the ray through this pixel meets the field behind the camera (above the horizon)";
+    case Status::overflow: return "the ray meets the field farther than 8.4 km";
+    case Status::looking_backwards: return "the camera looks backwards (t21 < 0): the image tilt is undefined";
+    case Status::camera_vertical: return "the optical axis is vertical: the image tilt is undefined";
+    default: return status_name(s);
+  }
 }
 
 }  // namespace cli

@@ -31,6 +31,7 @@ struct CameraOptions {
   double legs_mm[3] = {0, 0, 0};
   const char* posture = nullptr;
   CameraKind kind = CameraKind::pinhole;
+  bool have_kind = false;
 };
 enum class OptionResult { not_mine, taken, bad };
 // Looks at argv[*i]; when it is a camera option, takes it (and its value,
@@ -40,9 +41,22 @@ OptionResult parse_camera_option(int argc, char** argv, int* i, CameraOptions* o
 // resolved to its leg heights in legs_mm. On failure: the status and message.
 bool finish_camera_options(CameraOptions* o, Status* status, std::string* error);
 
+// The camera state of a frame file: from the options when any camera option
+// was given (all then required), else from the frame's side file NAME.json
+// (the robot's reading, never its truth; its "camera" member gives the model
+// unless --camera was given). On failure: a status name and a message.
+bool camera_for_frame(const std::string& pam_path, CameraOptions* o, std::string* status, std::string* error);
+
+// The options' angles and legs in the core's formats.
+bool to_core_camera(const CameraOptions& o, HeadAngles* head, LegHeights* legs, std::string* error);
+
+// What a camera-geometry status means, for an error message.
+std::string camera_status_message(Status s);
+
 // Prints {"status":"<name>","error":"<message>"} and returns the exit status
 // for a failure: 2 for usage errors (Status::invalid_argument from parsing), 1 otherwise.
 int fail(Status status, const std::string& message, bool usage = false);
+int fail(const std::string& status_name, const std::string& message, bool usage = false);
 
 // The escaping JSON needs for a message.
 std::string json_string(const std::string& text);

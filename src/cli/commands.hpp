@@ -11,6 +11,7 @@ int ground_command(int argc, char** argv);
 int error_analysis_command(int argc, char** argv);
 int render_command(int argc, char** argv);
 int corpus_command(int argc, char** argv);
+int lines_command(int argc, char** argv);
 
 }  // namespace cli
 }  // namespace turf

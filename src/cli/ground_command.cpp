@@ -21,28 +21,6 @@ constexpr const char* kUsage =
     "usage: turf ground --tilt DEG --pan DEG --roll DEG (--legs H1,H2,H3 | --posture NAME) "
     "[--camera pinhole|thesis] [--reference] X Y";
 
-std::string message(Status s) {
-  switch (s) {
-    case Status::joint_out_of_range: {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "head angles outside the joint ranges (tilt %d..%d, pan %d..%d, roll %d..%d deg)",
-                    kErs1100.tilt_min_deg, kErs1100.tilt_max_deg, kErs1100.pan_min_deg, kErs1100.pan_max_deg,
-                    kErs1100.roll_min_deg, kErs1100.roll_max_deg);
-      return buf;
-    }
-    case Status::impossible_posture: return "leg heights no body can have (1 - alpha^2 - beta^2 <= 0)";
-    case Status::invalid_argument: return "leg heights must be in (0, 400] mm";
-    case Status::outside_image: return "image point outside the 88x60 image (x in [-0.5, 87.5], y in [-0.5, 59.5])";
-    case Status::camera_below_ground: return "the camera is at or below the field";
-    case Status::ray_parallel: return "the ray through this pixel is parallel to the field";
-    case Status::behind_camera: return "the ray through this pixel meets the field behind the camera (above the horizon)";
-    case Status::overflow: return "the ray meets the field farther than 134 km";
-    case Status::looking_backwards: return "the camera looks backwards (t21 < 0): the image tilt is undefined";
-    case Status::camera_vertical: return "the optical axis is vertical: the image tilt is undefined";
-    default: return status_name(s);
-  }
-}
-
 }  // namespace
 
 int ground_command(int argc, char** argv) {
@@ -74,18 +52,11 @@ int ground_command(int argc, char** argv) {
     return fail(Status::invalid_argument, kUsage, true);
   }
   HeadAngles head{};
-  if (!degrees_to_angle(camera.tilt, &head.tilt) || !degrees_to_angle(camera.pan, &head.pan) ||
-      !degrees_to_angle(camera.roll, &head.roll)) {
-    return fail(Status::invalid_argument, "head angles must be below 32768 deg in magnitude", true);
-  }
   LegHeights legs{};
-  if (!millimetres_to_q4(camera.legs_mm[0], &legs.h1) || !millimetres_to_q4(camera.legs_mm[1], &legs.h2) ||
-      !millimetres_to_q4(camera.legs_mm[2], &legs.h3)) {
-    return fail(Status::invalid_argument, "leg heights out of range", true);
-  }
+  if (!to_core_camera(camera, &head, &legs, &why)) return fail(Status::invalid_argument, why, true);
   const CameraKind kind = camera.kind;
   subpx_q8 x = 0, y = 0;
-  if (!pixels_to_subpx(x_px, &x) || !pixels_to_subpx(y_px, &y)) return fail(Status::outside_image, message(Status::outside_image));
+  if (!pixels_to_subpx(x_px, &x) || !pixels_to_subpx(y_px, &y)) return fail(Status::outside_image, camera_status_message(Status::outside_image));
 
   double x_mm = 0, y_mm = 0, phi_deg = 0;
   Status s = Status::ok;
@@ -108,7 +79,7 @@ int ground_command(int argc, char** argv) {
     y_mm = g.y / 16.0;
     phi_deg = angle_to_deg_q16(phi) / 65536.0;
   }
-  if (s != Status::ok) return fail(s, message(s));
+  if (s != Status::ok) return fail(s, camera_status_message(s));
   std::printf("{\"status\":\"ok\",\"x_mm\":%.4f,\"y_mm\":%.4f,\"phi_deg\":%.6f}\n", x_mm, y_mm, phi_deg);
   return 0;
 }

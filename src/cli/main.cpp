@@ -21,6 +21,7 @@ const Command kCommands[] = {
      "thesis sec. 5.2 (Fig. 5.1-5.3) as CSV: --out-dir DIR, or --ten-percent"},
     {"render", turf::cli::render_command, "one synthetic frame with its truth: --pose --tilt ... -o NAME.pam"},
     {"corpus", turf::cli::corpus_command, "the deterministic scenario corpus: --seed S -o DIR"},
+    {"lines", turf::cli::lines_command, "walls and lines of a frame and their (lambda, zeta): FRAME.pam (--help)"},
 };
 
 int usage(std::FILE* out) {

@@ -1,6 +1,7 @@
 // Thesis sec. 3.5: an image point to the field (eq. 3.5.4-3.5.6).
 #include <cstdint>
 
+#include "ground_kernel.hpp"
 #include "turf/camera.hpp"
 #include "turf/numerics.hpp"
 
@@ -13,27 +14,33 @@ constexpr std::int64_t ray_dot(const q30 (&row)[3], q30 u, q30 v) noexcept {
   return std::int64_t{row[0]} * kQ30One + std::int64_t{row[1]} * u + std::int64_t{row[2]} * v;
 }
 
-// t_i4 + N_i x_c in mm_q4 (eq. 3.5.5-3.5.6 with x_c from 3.5.4): N_i in
-// q30 times x_c in 1/256 mm is q38; t_i4 is mm_q16.
-constexpr mm_q4 coordinate(mm_q16 t_i4, q30 n_i, std::int32_t xc_q8) noexcept {
-  return static_cast<mm_q4>(round_shift(std::int64_t{t_i4} * (1 << 22) + std::int64_t{n_i} * xc_q8, 34));
+// t_i4 + N_i x_c in 2^-frac_bits mm (eq. 3.5.5-3.5.6 with x_c from 3.5.4):
+// N_i in q30 times x_c in 1/256 mm is q38; t_i4 is mm_q16. False when the
+// value does not fit int32 (never for mm_q4, which holds 134 km).
+constexpr bool coordinate(mm_q16 t_i4, q30 n_i, std::int32_t xc_q8, int frac_bits, std::int32_t* out) noexcept {
+  const std::int64_t v = round_shift(std::int64_t{t_i4} * (1 << 22) + std::int64_t{n_i} * xc_q8, 38 - frac_bits);
+  *out = static_cast<std::int32_t>(v);
+  return v >= INT32_MIN && v <= INT32_MAX;
 }
 
 }  // namespace
 
-Status ground_point(const CameraTransform& transform, const CameraModel& camera, subpx_q8 x, subpx_q8 y,
-                    GroundPoint* out) noexcept {
-  if (out == nullptr) return Status::invalid_argument;
-  const subpx_q8 half = kSubpxOne / 2;
-  if (x < -half || x > (camera.width - 1) * kSubpxOne + half || y < -half ||
-      y > (camera.height - 1) * kSubpxOne + half) {
+namespace ground {
+
+Status field_point(const CameraTransform& transform, const CameraModel& camera, std::int32_t x, std::int32_t y,
+                   int frac_bits, std::int32_t* gx, std::int32_t* gy) noexcept {
+  constexpr int kUp = kFinePixelShift - kSubpxShift;  // q8 to q16
+  const std::int32_t half = 1 << (kFinePixelShift - 1);
+  if (x < -half || x > ((camera.width - 1) << kFinePixelShift) + half || y < -half ||
+      y > ((camera.height - 1) << kFinePixelShift) + half) {
     return Status::outside_image;
   }
   const mm_q16 t34 = transform.t[2];
   if (t34 <= 0) return Status::camera_below_ground;
-  // The ray (1, u, v) in Sigma_cam (sec. 3.3): q8 pixels times q36 slopes, to q30.
-  const auto u = static_cast<q30>(round_shift(std::int64_t{camera.cx - x} * camera.ku_q36, 14));
-  const auto v = static_cast<q30>(round_shift(std::int64_t{camera.cy - y} * camera.kv_q36, 14));
+  // The ray (1, u, v) in Sigma_cam (sec. 3.3): q16 pixels times q36 slopes
+  // (|.| < 2^23 * 2^31), to q30.
+  const auto u = static_cast<q30>(round_shift((std::int64_t{camera.cx} * (1 << kUp) - x) * camera.ku_q36, 22));
+  const auto v = static_cast<q30>(round_shift((std::int64_t{camera.cy} * (1 << kUp) - y) * camera.kv_q36, 22));
   // The ray meets z_r = 0 at x_c = -t34 / D (eq. 3.5.4): in front of the lens iff D < 0.
   const std::int64_t d60 = ray_dot(transform.r[2], u, v);
   if (d60 == 0) return Status::ray_parallel;
@@ -45,8 +52,29 @@ Status ground_point(const CameraTransform& transform, const CameraModel& camera,
   if (d == 0 || div64_round(-std::int64_t{t34} * (1 << 22), d, &xc_q8) != Status::ok) return Status::overflow;
   const auto nx = static_cast<q30>(round_shift(ray_dot(transform.r[0], u, v), kQ30Shift));
   const auto ny = static_cast<q30>(round_shift(ray_dot(transform.r[1], u, v), kQ30Shift));
-  *out = GroundPoint{coordinate(transform.t[0], nx, xc_q8), coordinate(transform.t[1], ny, xc_q8)};
+  std::int32_t x_out = 0, y_out = 0;
+  if (!coordinate(transform.t[0], nx, xc_q8, frac_bits, &x_out) ||
+      !coordinate(transform.t[1], ny, xc_q8, frac_bits, &y_out)) {
+    return Status::overflow;
+  }
+  *gx = x_out;
+  *gy = y_out;
   return Status::ok;
+}
+
+}  // namespace ground
+
+Status ground_point(const CameraTransform& transform, const CameraModel& camera, subpx_q8 x, subpx_q8 y,
+                    GroundPoint* out) noexcept {
+  if (out == nullptr) return Status::invalid_argument;
+  // Far outside any image (4096 px): rejected before 1/65536 px could overflow.
+  constexpr subpx_q8 kFar = 4096 * kSubpxOne;
+  if (x < -kFar || x > kFar || y < -kFar || y > kFar) return Status::outside_image;
+  constexpr int kUp = ground::kFinePixelShift - kSubpxShift;
+  std::int32_t gx = 0, gy = 0;
+  const Status s = ground::field_point(transform, camera, x * (1 << kUp), y * (1 << kUp), kMmShift, &gx, &gy);
+  if (s == Status::ok) *out = GroundPoint{gx, gy};
+  return s;
 }
 
 }  // namespace turf

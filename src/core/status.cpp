@@ -21,6 +21,9 @@ const char* status_name(Status status) noexcept {
     case Status::bad_frame_header: return "bad_frame_header";
     case Status::wrong_frame_size: return "wrong_frame_size";
     case Status::truncated_frame: return "truncated_frame";
+    case Status::no_segment: return "no_segment";
+    case Status::out_of_range: return "out_of_range";
+    case Status::degenerate_segment: return "degenerate_segment";
   }
   return "unknown_status";
 }

@@ -33,6 +33,27 @@ constexpr HoughTrig make_hough_trig() {
 
 constexpr HoughTrig kHoughTrig = make_hough_trig();
 
+namespace {
+
+// rho in whole pixels, rounded half up, of the corners of the image's
+// extent in 1/16 px (x in {-8, 1400}, y in {-8, 952}) at every theta_m.
+constexpr bool rho_bounds_are(int lo, int hi) {
+  int seen_lo = 1 << 20, seen_hi = -(1 << 20);
+  for (int m = 0; m < kHoughAngles; ++m) {
+    for (int x = -8; x <= 1400; x += 1408) {
+      for (int y = -8; y <= 952; y += 960) {
+        const int rho = (x * kHoughTrig.cos[m] + y * kHoughTrig.sin[m] + (1 << 17)) >> 18;
+        seen_lo = rho < seen_lo ? rho : seen_lo;
+        seen_hi = rho > seen_hi ? rho : seen_hi;
+      }
+    }
+  }
+  return seen_lo == lo && seen_hi == hi;
+}
+static_assert(rho_bounds_are(kHoughRhoMin, kHoughRhoMax), "kHoughRhoMin/Max are the exact bounds");
+
+}  // namespace
+
 // Table 3.1 (mm, +-0.5 mm): the resting postures of the thesis's gait.
 constexpr Posture kThesisPostures[kThesisPostureCount] = {
     {"forward1", {75 * kMmOne, 80 * kMmOne, 125 * kMmOne}},

@@ -43,17 +43,20 @@ std::string sidecar_path(const std::string& pam_path) {
   return pam_path + ".json";
 }
 
-bool read_frame(const std::string& pam_path, Frame* frame, std::string* error) {
+bool read_frame(const std::string& pam_path, Frame* frame, std::string* error, Status* status) {
+  if (status != nullptr) *status = Status::ok;
   std::string data;
   if (!read_file(pam_path, &data, error)) return false;
   if (data.size() > 0xFFFFFFFFu) {
     *error = pam_path + ": wrong_frame_size: file larger than 4 GB";
+    if (status != nullptr) *status = Status::wrong_frame_size;
     return false;
   }
   FrameParseError e{"", 0, 0};
   const Status s = parse_frame_pam(reinterpret_cast<const std::uint8_t*>(data.data()),
                                    static_cast<std::uint32_t>(data.size()), frame, &e);
   if (s == Status::ok) return true;
+  if (status != nullptr) *status = s;
   std::ostringstream msg;
   msg << pam_path << ": " << status_name(s) << ": " << e.what;
   if (s == Status::truncated_frame) {

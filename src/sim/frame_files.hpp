@@ -16,7 +16,9 @@ namespace sim {
 std::string sidecar_path(const std::string& pam_path);
 
 // Each returns false with a message naming the file and what is wrong.
-bool read_frame(const std::string& pam_path, Frame* frame, std::string* error);
+// read_frame also gives the parser's status when the file was read but is
+// not a frame (*status stays ok when the file could not be read at all).
+bool read_frame(const std::string& pam_path, Frame* frame, std::string* error, Status* status = nullptr);
 bool write_frame(const std::string& pam_path, const Frame& frame, std::string* error);
 
 // The side file: the camera state (tilt_deg, pan_deg, roll_deg, legs_mm) is

@@ -1,0 +1,277 @@
+// turf: walls and painted lines from one frame (thesis sec. 2.3) and their
+// observation (lambda, zeta) in the robot frame (sec. 4.3.1).
+//
+//   frame --extract_edge_points--> EdgePoints --hough_transform--> two peaks
+//         --segment_from_peak--> LineSegment (endpoints, reliability)
+//         --classify_segment (with count_field_pixels)--> wall / line / unknown
+//         --observe_segment (camera geometry)--> LineObservation (lambda, zeta)
+//
+// extract_lines runs them all. Every stage is a function over the plain
+// fixed-size structs below; where a stage needs scratch space it takes a
+// workspace the caller owns (place it in static storage: HoughWorkspace is
+// 54 KB). No stage allocates, keeps state or touches anything but its
+// arguments. Definitions, rules and the reasons for them: docs/lines.md.
+#ifndef TURF_LINES_HPP
+#define TURF_LINES_HPP
+
+#include <cstdint>
+
+#include "turf/angle.hpp"
+#include "turf/camera.hpp"
+#include "turf/fixed.hpp"
+#include "turf/frame.hpp"
+#include "turf/status.hpp"
+#include "turf/tables.hpp"
+
+namespace turf {
+
+// ------------------------------------------------------------------ parameters
+
+// How an edge point's polarity is decided (thesis sec. 2.3.3 (1)).
+enum class PolarityRule : std::uint8_t {
+  // The thesis: compare the boundary pixel's left and right neighbours
+  // (right brighter: Polarity::right). A horizontal edge gets a near-random
+  // polarity (spec sec. 2.2 NOTE).
+  thesis,
+  // The side the brighter pixels lie on, from the 2-D luminance gradient g
+  // at the boundary pixel: Polarity::right when g points down the image
+  // (g_y > 0, or g_y = 0 and g_x > 0). Ambiguous only for vertical edges.
+  gradient,
+};
+
+// Which pixel eq. 2.3.2-2.3.3 is applied to.
+enum class EdgePixelRule : std::uint8_t {
+  boundary,  // the thesis: always the dark-green boundary pixel itself
+  mixed,     // the boundary pixel or its neighbour across the edge, whichever is the mixed one
+};
+
+struct LineParams {
+  // Y levels: the luminance step across the edge pixel (its bright-side
+  // neighbour minus its dark-side neighbour) needed for an edge point, >= 1.
+  std::int32_t edge_contrast;
+  PolarityRule polarity;
+  EdgePixelRule edge_pixel;
+  // 1/16 px: edge points this close to a peak's line belong to its segment
+  // (thesis sec. 2.3.4 (1)); 1 .. 1024.
+  std::int32_t near_distance_q4;
+  // A peak whose line gathers fewer points gives no segment; >= 2.
+  std::int32_t min_reliability;
+  // Thesis sec. 2.3.5: fewer than wall_field_pixels dark-green pixels on one
+  // side of the edge: a wall; line_field_pixels or more on both: a line.
+  std::int32_t wall_field_pixels;
+  std::int32_t line_field_pixels;
+  // Observation: ground points farther than this from the robot are not
+  // used (the segment is clipped to the part within it); (0, 8000] mm.
+  mm_q4 max_range;
+};
+
+// The documented defaults (docs/lines.md, "Parameters").
+constexpr LineParams kDefaultLineParams{
+    40, PolarityRule::gradient, EdgePixelRule::mixed, 16, 2, 30, 1000, 4000 * kMmOne,
+};
+
+// The thesis's variant of every rule the project changed: left/right polarity,
+// eq. 2.3.2 on the boundary pixel itself.
+constexpr LineParams kThesisLineParams{
+    40, PolarityRule::thesis, EdgePixelRule::boundary, 16, 2, 30, 1000, 4000 * kMmOne,
+};
+
+// ok, or invalid_argument when a field is outside the range its comment
+// gives (or an enum holds no named value). Every stage below checks it.
+Status check_line_params(const LineParams& params) noexcept;
+
+// ------------------------------------------------------------------ edge points
+
+// Edge points lie on a 1/16-pixel grid (held in subpx_q8, so every
+// coordinate is a multiple of kEdgeSubpxStep).
+constexpr int kEdgeSubpxShift = 4;
+constexpr subpx_q8 kEdgeSubpxStep = kSubpxOne >> kEdgeSubpxShift;
+constexpr int kMaxEdgePoints = 1024;
+
+// Which accumulator a point votes in. Seen along the line's direction
+// t = (sin theta, -cos theta), theta in [0, 180) deg, the brighter side is on
+// the traveller's right or left (thesis: the right or the left neighbour is
+// brighter, for the vertical direction of travel).
+enum class Polarity : std::uint8_t { left = 0, right = 1 };
+constexpr int kPolarities = 2;
+
+// The image axis along which the sub-pixel offset was measured (eq. 2.3.2
+// horizontal, eq. 2.3.3 vertical); the other coordinate is the pixel centre.
+enum class EdgeAxis : std::uint8_t { horizontal, vertical };
+
+struct EdgePoint {
+  subpx_q8 x, y;           // the point on the edge, on the 1/16 px grid
+  std::uint8_t px, py;     // the pixel it lies in (|x - 256 px| <= 128, same for y)
+  EdgeAxis axis;
+  std::int8_t bright;      // +1 or -1: the brighter side is toward +axis or -axis
+  Polarity polarity;
+};
+
+struct EdgePoints {
+  std::int32_t count;      // points[0 .. count) in raster order of their boundary pixels
+  std::int32_t dropped;    // edge points found beyond kMaxEdgePoints (not stored)
+  EdgePoint points[kMaxEdgePoints];
+};
+
+// Scratch of extract_edge_points: which pixels already hold a point of each
+// polarity (one per pixel and polarity: the bound that keeps the Hough
+// counters in 8 bits, docs/lines.md).
+struct EdgeWorkspace {
+  std::uint32_t taken[kPolarities][(kImageWidth * kImageHeight + 31) / 32];
+};
+
+// Thesis sec. 2.3.1-2.3.3 (1): the points where the edge of the dark-green
+// region crosses a pixel row or column, with their polarity (docs/lines.md).
+// Statuses: invalid_argument (a null pointer, bad parameters).
+Status extract_edge_points(const Frame& frame, const LineParams& params, EdgeWorkspace* workspace,
+                           EdgePoints* out) noexcept;
+
+// ------------------------------------------------------------------ Hough transform
+
+// Thesis sec. 2.3.3: rho = x cos(theta) + y sin(theta) (eq. 2.3.4), theta_m =
+// 2m deg, rho rounded to whole pixels (ties toward +infinity) with kHoughTrig.
+// Every edge point lies in [-0.5, 87.5] x [-0.5, 59.5], so rho is in
+// [kHoughRhoMin, kHoughRhoMax] (tables.hpp). A cell counts at most one vote
+// per point and at most one point per pixel: kHoughMaxCellVotes (measured
+// over every cell by a test, docs/lines.md) fits the 8-bit counter.
+using HoughCount = std::uint8_t;
+constexpr int kHoughMaxCellVotes = 255;
+
+struct HoughAccumulator {
+  HoughCount cells[kHoughAngles][kHoughRhoCells];  // [m][rho - kHoughRhoMin]
+};
+
+// The maximum cell of one accumulator (sec. 2.3.3 (4)); ties: the smallest
+// m, then the smallest rho. votes == 0: no point of that polarity.
+struct HoughPeak {
+  std::int32_t votes;
+  std::int32_t m;    // theta = 2m deg
+  std::int32_t rho;  // whole pixels
+};
+
+// Rows voted in one pass (docs/lines.md, "Voting order").
+constexpr int kHoughRowsPerPass = 5;
+static_assert(kHoughAngles % kHoughRowsPerPass == 0, "whole passes");
+
+// The two static accumulators (one per polarity) and the voting scratch.
+struct HoughWorkspace {
+  HoughAccumulator acc[kPolarities];  // acc[int(Polarity)]
+  // Internal: per pass, 16 rho * 2^18 of the pixel columns, rows and the
+  // sub-pixel offsets for kHoughRowsPerPass angles, and per point pointers
+  // into them.
+  struct Table {
+    std::int32_t column[kImageWidth];
+    std::int32_t row[kImageHeight];
+    std::int32_t offset_x[2 * 8 + 1];
+    std::int32_t offset_y[2 * 8 + 1];
+  };
+  Table tables[kHoughRowsPerPass];
+  struct PointTerms {
+    const std::int32_t* column;
+    const std::int32_t* row;
+    const std::int32_t* offset;
+  };
+  PointTerms terms[kMaxEdgePoints];
+  std::uint32_t seen[kPolarities][(kImageWidth * kImageHeight + 31) / 32];  // pixels with a point
+};
+
+// Votes every point in the accumulator of its polarity and finds both peaks
+// (peaks[int(Polarity)]). Statuses: invalid_argument (null pointers, a count
+// outside [0, kMaxEdgePoints], a point off the grid or outside its pixel).
+Status hough_transform(const EdgePoints& points, HoughWorkspace* workspace, HoughPeak peaks[kPolarities]) noexcept;
+
+// ------------------------------------------------------------------ segments
+
+enum class LineKind : std::uint8_t { wall, line, unknown };
+
+struct LineSegment {
+  Polarity polarity;
+  std::int32_t m;            // theta = 2m deg
+  std::int32_t rho;          // whole pixels
+  std::int32_t votes;        // the peak's count
+  std::int32_t reliability;  // points within near_distance of the line (sec. 2.3.5)
+  std::int32_t first, last;  // the two extreme ones (indices into EdgePoints)
+  subpx_q8 x0, y0, x1, y1;   // their positions: the segment's endpoints
+  // The brighter (not field) side: +1 toward +(cos theta, sin theta), -1 against.
+  std::int8_t bright;
+  LineKind kind;                   // set by classify_segment
+  std::int32_t field_pixels[2];    // dark-green pixels on the -normal and +normal sides
+};
+
+// Thesis sec. 2.3.4: the points of that polarity near the peak's line, the
+// two extreme ones along it (ties: the earlier point), reliability = their
+// number. kind is left unknown until classify_segment.
+// Statuses: no_segment (no peak, or reliability below min_reliability;
+// *out untouched), invalid_argument (null pointer, bad parameters, a peak
+// outside the accumulator).
+Status segment_from_peak(const EdgePoints& points, Polarity polarity, const HoughPeak& peak,
+                         const LineParams& params, LineSegment* out) noexcept;
+
+// Dark-green pixels per row left of each column: before[y][k] counts row y's
+// pixels x < k (thesis sec. 2.3.5 needs the counts on each side of a line).
+struct FieldCensus {
+  std::uint8_t before[kImageHeight][kImageWidth + 1];
+};
+Status count_field_pixels(const Frame& frame, FieldCensus* out) noexcept;
+
+// Thesis sec. 2.3.5: wall / line / unknown by the dark-green pixels on each
+// side of the segment's line (pixel centres exactly on it count for
+// neither). Sets segment->field_pixels and segment->kind.
+// Statuses: invalid_argument (null pointer, bad parameters or segment).
+Status classify_segment(const FieldCensus& census, const LineParams& params, LineSegment* segment) noexcept;
+
+// ------------------------------------------------------------------ observation
+
+// The segment seen from the robot (thesis sec. 4.3.1): its endpoints on the
+// field, and the line through them as lambda (the distance from the robot
+// origin) and zeta = atan2(-X_r, Y_r) of the foot (X_r, Y_r) of the
+// perpendicular. Where an endpoint does not meet the field within max_range
+// (above the horizon, or too far) the segment is clipped to the part that does.
+struct LineObservation {
+  Status status;           // ok, or why the segment is unusable (observe_segment)
+  bool clipped[2];         // the endpoint was moved along the segment
+  subpx_q8 end_px[4];      // x0, y0, x1, y1 used (after clipping)
+  GroundPoint end[2];      // Sigma_robot, mm_q4
+  mm_q4 lambda;
+  Angle zeta;
+  // The field (dark-green) side of the line is the robot's side: a wall's foot
+  // or a painted line's near edge; false for a painted line's far edge.
+  bool field_toward_robot;
+};
+
+// Statuses (also in out->status, with *out filled as far as it goes):
+// ok; behind_camera (no part of the segment meets the field in front of the
+// lens), out_of_range (no part within max_range), degenerate_segment (both
+// endpoints meet the field at the same point), camera_below_ground,
+// invalid_argument (null pointer, bad parameters, endpoints outside the image).
+Status observe_segment(const LineSegment& segment, const CameraTransform& transform, const CameraModel& camera,
+                       const LineParams& params, LineObservation* out) noexcept;
+
+// ------------------------------------------------------------------ all of it
+
+constexpr int kMaxLineSegments = kPolarities;
+
+struct LineResult {
+  std::int32_t edge_points, edge_points_dropped;
+  HoughPeak peaks[kPolarities];
+  std::int32_t count;  // segments found, at most one per polarity, in polarity order (left, right)
+  LineSegment segments[kMaxLineSegments];
+  LineObservation observations[kMaxLineSegments];
+};
+
+struct LineWorkspace {
+  EdgeWorkspace edge_scratch;
+  EdgePoints points;
+  HoughWorkspace hough;
+  FieldCensus census;
+};
+
+// The whole wall/line step of one frame: every stage above in order.
+// Statuses: invalid_argument (null pointers, bad parameters; *out untouched).
+// An unusable observation is not a failure: see observations[i].status.
+Status extract_lines(const Frame& frame, const CameraTransform& transform, const CameraModel& camera,
+                     const LineParams& params, LineWorkspace* workspace, LineResult* out) noexcept;
+
+}  // namespace turf
+
+#endif  // TURF_LINES_HPP

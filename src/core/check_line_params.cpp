@@ -1,0 +1,16 @@
+// The valid LineParams (lines.hpp): every stage of the wall/line step checks
+// the whole set, so that one bad field fails the same way everywhere.
+#include "turf/lines.hpp"
+
+namespace turf {
+
+Status check_line_params(const LineParams& p) noexcept {
+  const bool rules = (p.polarity == PolarityRule::thesis || p.polarity == PolarityRule::gradient) &&
+                     (p.edge_pixel == EdgePixelRule::boundary || p.edge_pixel == EdgePixelRule::mixed);
+  const bool ok = rules && p.edge_contrast >= 1 && p.near_distance_q4 >= 1 && p.near_distance_q4 <= 1024 &&
+                  p.min_reliability >= 2 && p.wall_field_pixels >= 0 && p.line_field_pixels >= 0 &&
+                  p.max_range > 0 && p.max_range <= 8000 * kMmOne;
+  return ok ? Status::ok : Status::invalid_argument;
+}
+
+}  // namespace turf

@@ -1,0 +1,41 @@
+// The whole wall/line step of a frame (thesis sec. 2.3, 4.3.1): every stage of
+// lines.hpp in order.
+#include <cstdint>
+
+#include "turf/lines.hpp"
+
+namespace turf {
+
+Status extract_lines(const Frame& frame, const CameraTransform& transform, const CameraModel& camera,
+                     const LineParams& params, LineWorkspace* workspace, LineResult* out) noexcept {
+  if (workspace == nullptr || out == nullptr || check_line_params(params) != Status::ok) {
+    return Status::invalid_argument;
+  }
+  LineWorkspace& w = *workspace;
+  Status s = extract_edge_points(frame, params, &w.edge_scratch, &w.points);
+  if (s != Status::ok) return s;
+  HoughPeak peaks[kPolarities];
+  s = hough_transform(w.points, &w.hough, peaks);
+  if (s != Status::ok) return s;
+  s = count_field_pixels(frame, &w.census);
+  if (s != Status::ok) return s;
+  std::int32_t count = 0;
+  for (int p = 0; p < kPolarities; ++p) {
+    out->peaks[p] = peaks[p];
+    LineSegment& seg = out->segments[count];
+    s = segment_from_peak(w.points, static_cast<Polarity>(p), peaks[p], params, &seg);
+    if (s == Status::no_segment) continue;
+    if (s != Status::ok) return s;
+    s = classify_segment(w.census, params, &seg);
+    if (s != Status::ok) return s;
+    s = observe_segment(seg, transform, camera, params, &out->observations[count]);
+    if (s == Status::invalid_argument) return s;  // anything else is the observation's own status
+    ++count;
+  }
+  out->edge_points = w.points.count;
+  out->edge_points_dropped = w.points.dropped;
+  out->count = count;
+  return Status::ok;
+}
+
+}  // namespace turf

@@ -1,0 +1,87 @@
+// The double-precision reference of the wall/line step (thesis sec. 2.3,
+// 4.3.1), written straight from the rules of docs/lines.md: luminance
+// ratios, rho = x cos + y sin, distances and projections in double, libm
+// where the thesis uses trigonometry. It shares declared data with the core
+// (kHoughTrig, kFieldLines, the parameter and result enums, LineParams),
+// never code. Each stage takes its input as the core's stage got it,
+// converted exactly to double, so that differences do not cascade.
+//
+// Two flavours: Flavour::reference rounds exactly where the core's formats
+// round (sub-pixel offsets to 1/16 px, the Hough's q14 table), so that its
+// decisions can be compared bit for bit; Flavour::ideal quantizes nothing
+// (sub-pixel offsets exact, libm cos/sin for the Hough), to measure what
+// fixed point costs.
+#ifndef TURF_REFERENCE_LINES_HPP
+#define TURF_REFERENCE_LINES_HPP
+
+#include <array>
+#include <vector>
+
+#include "reference/camera_geometry.hpp"
+#include "turf/lines.hpp"
+
+namespace turf {
+namespace ref {
+
+enum class Flavour { reference, ideal };
+
+struct EdgePointD {
+  double x, y;  // pixels
+  int px, py;
+  EdgeAxis axis;
+  int bright;  // +1 / -1 along the axis
+  Polarity polarity;
+};
+
+// Sec. 2.3.1-2.3.3 (1).
+std::vector<EdgePointD> edge_points(const Frame& frame, const LineParams& params, Flavour flavour);
+// The core's points, exactly.
+std::vector<EdgePointD> from_core(const EdgePoints& points);
+
+// Sec. 2.3.3: the two accumulators, cells[p][m * kHoughRhoCells + rho - kHoughRhoMin].
+struct Hough {
+  std::array<std::vector<int>, kPolarities> cells;
+  HoughPeak peaks[kPolarities];
+};
+Hough hough(const std::vector<EdgePointD>& points, Flavour flavour);
+
+// Sec. 2.3.4-2.3.5.
+struct SegmentD {
+  Polarity polarity;
+  int m, rho, votes, reliability, first, last;
+  double x0, y0, x1, y1;
+  int bright;
+  LineKind kind;
+  int field_pixels[2];
+};
+// no_segment or ok, as the core.
+Status segment(const std::vector<EdgePointD>& points, Polarity polarity, const HoughPeak& peak,
+               const LineParams& params, Flavour flavour, SegmentD* out);
+void classify(const Frame& frame, const LineParams& params, Flavour flavour, SegmentD* segment);
+
+// Sec. 4.3.1: ground points (mm, Sigma_robot), lambda (mm), zeta (deg).
+struct ObservationD {
+  Status status;
+  bool clipped[2];
+  double end_px[4];
+  double end_mm[4];
+  double lambda_mm, zeta_deg;
+  bool field_toward_robot;
+};
+ObservationD observe(const SegmentD& segment, const Transform& transform, const CameraConstants& camera,
+                     CameraKind kind, const LineParams& params, Flavour flavour);
+
+// The whole step, as extract_lines.
+struct LinesD {
+  std::vector<EdgePointD> points;
+  Hough hough;
+  std::vector<SegmentD> segments;
+  std::vector<ObservationD> observations;
+};
+LinesD extract_lines(const Frame& frame, const Transform& transform, const CameraConstants& camera, CameraKind kind,
+                     const LineParams& params, Flavour flavour);
+
+}  // namespace ref
+}  // namespace turf
+
+#endif  // TURF_REFERENCE_LINES_HPP

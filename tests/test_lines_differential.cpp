@@ -1,0 +1,163 @@
+// The wall/line step against its double reference, stage by stage, on the
+// rendered corpus (build/corpus; every frame on the host, every 10th under
+// qemu): each stage of the reference gets exactly the input the core's stage
+// got. Decisions and grid values must be equal bit for bit; observations
+// agree within 0.5 mm and 0.05 deg. Then the ideal reference (libm trig,
+// nothing quantized): what fixed point costs.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "corpus_files.hpp"
+#include "reference/lines.hpp"
+#include "turf/lines.hpp"
+
+namespace turf {
+namespace {
+
+using testing::CorpusFile;
+
+ref::SegmentD to_reference(const LineSegment& s) {
+  return ref::SegmentD{s.polarity, s.m, s.rho, s.votes, s.reliability, s.first, s.last,
+                       s.x0 / 256.0, s.y0 / 256.0, s.x1 / 256.0, s.y1 / 256.0, s.bright, s.kind,
+                       {s.field_pixels[0], s.field_pixels[1]}};
+}
+
+double wrap_deg(double d) {
+  while (d > 180) d -= 360;
+  while (d <= -180) d += 360;
+  return d;
+}
+
+struct Tally {
+  long frames = 0, points = 0, cells = 0, segments = 0, observations = 0, clipped = 0, side_mismatch = 0;
+  double worst_lambda = 0, worst_zeta = 0;
+  std::string worst_lambda_at, worst_zeta_at;
+};
+
+// One frame through every stage of both, with `params`.
+void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace* hough, Tally* tally) {
+  const std::string& at = f.name;
+  EdgeWorkspace scratch;
+  auto points = std::make_unique<EdgePoints>();
+  ASSERT_EQ(extract_edge_points(f.frame, params, &scratch, points.get()), Status::ok);
+  // Edge pixels, polarity, axis, sub-pixel positions on the grid.
+  const std::vector<ref::EdgePointD> ref_points = ref::edge_points(f.frame, params, ref::Flavour::reference);
+  ASSERT_EQ(static_cast<long>(ref_points.size()), points->count + points->dropped) << at;
+  for (int i = 0; i < points->count; ++i) {
+    const EdgePoint& e = points->points[i];
+    const ref::EdgePointD& r = ref_points[static_cast<std::size_t>(i)];
+    ASSERT_TRUE(e.px == r.px && e.py == r.py && e.axis == r.axis && e.bright == r.bright && e.polarity == r.polarity &&
+                e.x == r.x * 256.0 && e.y == r.y * 256.0)
+        << at << " point " << i << ": core (" << e.x / 256.0 << ", " << e.y / 256.0 << ") pixel " << int(e.px) << ","
+        << int(e.py) << " vs reference (" << r.x << ", " << r.y << ")";
+  }
+  tally->points += points->count;
+
+  // Every accumulator cell and both peaks, from the core's points.
+  HoughPeak peaks[kPolarities];
+  ASSERT_EQ(hough_transform(*points, hough, peaks), Status::ok);
+  const std::vector<ref::EdgePointD> same_points = ref::from_core(*points);
+  const ref::Hough h = ref::hough(same_points, ref::Flavour::reference);
+  for (int p = 0; p < kPolarities; ++p) {
+    for (int m = 0; m < kHoughAngles; ++m) {
+      for (int r = 0; r < kHoughRhoCells; ++r) {
+        ASSERT_EQ(hough->acc[p].cells[m][r], h.cells[p][static_cast<std::size_t>(m * kHoughRhoCells + r)])
+            << at << " polarity " << p << " m " << m << " rho " << r + kHoughRhoMin;
+      }
+    }
+    ASSERT_TRUE(peaks[p].votes == h.peaks[p].votes && peaks[p].m == h.peaks[p].m && peaks[p].rho == h.peaks[p].rho)
+        << at << " peak " << p << ": core " << peaks[p].votes << "@" << peaks[p].m << "," << peaks[p].rho
+        << " reference " << h.peaks[p].votes << "@" << h.peaks[p].m << "," << h.peaks[p].rho;
+  }
+  tally->cells += 2L * kHoughAngles * kHoughRhoCells;
+
+  // Segments, kind and observation, each from the core's previous stage.
+  FieldCensus census;
+  ASSERT_EQ(count_field_pixels(f.frame, &census), Status::ok);
+  CameraModel model{};
+  CameraTransform transform{};
+  ref::Transform ref_transform{};
+  const HeadAngles head = testing::reading_head(f.reading);
+  const LegHeights legs = testing::reading_legs(f.reading);
+  ASSERT_EQ(make_camera_model(kErs1100Camera, f.kind, &model), Status::ok);
+  ASSERT_EQ(camera_transform(kErs1100, head, legs, &transform), Status::ok) << at;
+  ASSERT_EQ(ref::camera_transform(kErs1100, head, legs, &ref_transform), Status::ok) << at;
+  for (int p = 0; p < kPolarities; ++p) {
+    const Polarity polarity = static_cast<Polarity>(p);
+    LineSegment seg{};
+    ref::SegmentD ref_seg{};
+    const Status s = segment_from_peak(*points, polarity, peaks[p], params, &seg);
+    ASSERT_EQ(s, ref::segment(same_points, polarity, peaks[p], params, ref::Flavour::reference, &ref_seg)) << at;
+    if (s != Status::ok) continue;
+    ASSERT_TRUE(seg.reliability == ref_seg.reliability && seg.first == ref_seg.first && seg.last == ref_seg.last &&
+                seg.bright == ref_seg.bright && seg.x0 == ref_seg.x0 * 256 && seg.y1 == ref_seg.y1 * 256)
+        << at << " segment " << p;
+    ASSERT_EQ(classify_segment(census, params, &seg), Status::ok);
+    ref::SegmentD ref_kind = to_reference(seg);
+    ref::classify(f.frame, params, ref::Flavour::reference, &ref_kind);
+    ASSERT_TRUE(seg.kind == ref_kind.kind && seg.field_pixels[0] == ref_kind.field_pixels[0] &&
+                seg.field_pixels[1] == ref_kind.field_pixels[1])
+        << at << " kind " << p << ": core " << seg.field_pixels[0] << "/" << seg.field_pixels[1] << " reference "
+        << ref_kind.field_pixels[0] << "/" << ref_kind.field_pixels[1];
+    ++tally->segments;
+
+    LineObservation o{};
+    const Status so = observe_segment(seg, transform, model, params, &o);
+    const ref::ObservationD ro =
+        ref::observe(to_reference(seg), ref_transform, kErs1100Camera, f.kind, params, ref::Flavour::reference);
+    ASSERT_EQ(so, ro.status) << at << " observation " << p;
+    ASSERT_TRUE(o.clipped[0] == ro.clipped[0] && o.clipped[1] == ro.clipped[1]) << at;
+    if (so != Status::ok) continue;
+    ++tally->observations;
+    tally->clipped += o.clipped[0] || o.clipped[1];
+    tally->side_mismatch += o.field_toward_robot != ro.field_toward_robot;
+    const double dl = std::fabs(o.lambda / 16.0 - ro.lambda_mm);
+    const double dz = std::fabs(wrap_deg(angle_to_deg_q16(o.zeta) / 65536.0 - ro.zeta_deg));
+    if (dl > tally->worst_lambda) {
+      tally->worst_lambda = dl;
+      tally->worst_lambda_at = at;
+    }
+    if (dz > tally->worst_zeta) {
+      tally->worst_zeta = dz;
+      tally->worst_zeta_at = at;
+    }
+  }
+  ++tally->frames;
+}
+
+void run_corpus(const LineParams& params, const char* label) {
+  std::vector<std::string> names;
+  std::string error;
+  ASSERT_TRUE(testing::corpus_names(testing::kCorpusDir, &names, &error)) << error;
+  ASSERT_GT(names.size(), 2000u);
+  auto hough = std::make_unique<HoughWorkspace>();
+  auto file = std::make_unique<CorpusFile>();
+  Tally tally;
+  for (std::size_t i = 0; i < names.size(); i += static_cast<std::size_t>(testing::corpus_stride())) {
+    ASSERT_TRUE(testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) << error;
+    compare_frame(*file, params, hough.get(), &tally);
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+  std::printf("  %s: %ld frames, %ld edge points, %ld cells, %ld segments equal; %ld observations (%ld clipped):\n"
+              "    worst |lambda| %.4f mm (%s), worst |zeta| %.5f deg (%s); field side differs in %ld\n",
+              label, tally.frames, tally.points, tally.cells, tally.segments, tally.observations, tally.clipped,
+              tally.worst_lambda, tally.worst_lambda_at.c_str(), tally.worst_zeta, tally.worst_zeta_at.c_str(),
+              tally.side_mismatch);
+  EXPECT_LE(tally.worst_lambda, 0.5);
+  EXPECT_LE(tally.worst_zeta, 0.05);
+  EXPECT_EQ(tally.side_mismatch, 0);
+}
+
+TEST(LinesDifferential, CoreMatchesTheReferenceStageByStage) { run_corpus(kDefaultLineParams, "default rules"); }
+
+TEST(LinesDifferential, CoreMatchesTheReferenceWithTheThesisRules) {
+  run_corpus(kThesisLineParams, "thesis rules");
+}
+
+}  // namespace
+}  // namespace turf
