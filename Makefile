@@ -19,8 +19,8 @@
 
 .DEFAULT_GOAL := all
 SHELL := /bin/bash
-ARCHS := host mipsel mips
-include toolchain/host.mk toolchain/mipsel.mk toolchain/mips.mk
+ARCHS := host mipsel mips asan
+include toolchain/host.mk toolchain/mipsel.mk toolchain/mips.mk toolchain/asan.mk
 
 GTEST_DIR := /usr/src/googletest/googletest
 CXXSTD := -std=c++17
@@ -45,7 +45,7 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 # Order-only prerequisite that installs what an arch needs (toolchain/setup).
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
-.PHONY: all test check-core bench cycles cycles-selftest demo numerics-table plots pictures clean \
+.PHONY: all test asan check-core corpus bench cycles cycles-selftest demo numerics-table plots pictures clean \
   setup-gtest setup-cross setup-bench setup-plots setup-render
 all: build/host/libturf.a build/host/libturf_ref.a build/host/libturf_sim.a build/host/turf
 
@@ -58,7 +58,7 @@ setup-bench: | setup-cross
 
 # ------------------------------------------------------------ per-arch rules
 # Objects depend on the files that set their flags, so a flag change rebuilds.
-$(foreach a,$(ARCHS),$(eval FLAG_FILES_$(a) := Makefile toolchain/$(a).mk $(if $(filter-out host,$(a)),toolchain/mips-family.mk)))
+$(foreach a,$(ARCHS),$(eval FLAG_FILES_$(a) := Makefile toolchain/$(a).mk $(if $(filter mips mipsel,$(a)),toolchain/mips-family.mk)))
 
 define arch_rules
 build/$(1)/src/core/%.o: src/core/%.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
@@ -105,6 +105,24 @@ build/host/cyclecount: toolchain/cyclecount.cpp
 	@mkdir -p $(@D)
 	$(CXX_host) $(CXXSTD) -O2 $(WARNINGS) -o $@ $<
 
+# ------------------------------------------------------------ corpus
+# The scenario corpus (docs/synthetic_camera.md), rendered once by the host
+# CLI: the tests of every ISA read the same files (build/corpus), the
+# accuracy experiments read it and its clean twin (build/corpus-clean).
+# Re-rendered when what renders it changes (the renderer, the reference
+# geometry it takes its rays from, the core's tables of the field and
+# postures, the corpus command), not on every change of the CLI.
+CORPUS_SEED := 1
+CORPUS_DEPS := build/host/libturf_sim.a build/host/libturf_ref.a build/host/src/core/tables.o \
+  src/cli/corpus_command.cpp | build/host/turf
+build/corpus/index.json: $(CORPUS_DEPS)
+	@rm -rf $(@D) && mkdir -p $(@D)
+	build/host/turf corpus --seed $(CORPUS_SEED) -o $(@D)
+build/corpus-clean/index.json: $(CORPUS_DEPS)
+	@rm -rf $(@D) && mkdir -p $(@D)
+	build/host/turf corpus --seed $(CORPUS_SEED) --clean -o $(@D)
+corpus: build/corpus/index.json build/corpus-clean/index.json
+
 # ------------------------------------------------------------ tests
 PURITY_OBJS := $(call objs,mipsel,$(PURITY_SRC))
 CHECK_CORE = toolchain/check-core $(call objs,mipsel,$(CORE_SRC)) && toolchain/check-core-selftest $(PURITY_OBJS)
@@ -112,11 +130,15 @@ CYCLES_SELFTEST = toolchain/selftest/run build/mipsel/selftest/cycles_selftest
 
 # Everything is built first (in parallel with -j), then the checks run in order.
 test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftest build/host/cyclecount \
-    build/host/turf $(foreach a,$(ARCHS),build/$(a)/turf_tests)
+    build/host/turf $(foreach a,$(ARCHS),build/$(a)/turf_tests) build/corpus/index.json build/corpus-clean/index.json
 	@$(CHECK_CORE)
 	@$(CYCLES_SELFTEST)
 	@tests/cli/run build/host/turf
 	@toolchain/run-tests $(foreach a,$(ARCHS),$(a) build/$(a)/turf_tests)
+
+# The host suite alone under the sanitizers.
+asan: build/asan/turf_tests build/corpus/index.json build/corpus-clean/index.json
+	@toolchain/run-tests asan build/asan/turf_tests
 
 check-core: build/mipsel/libturf.a $(PURITY_OBJS)
 	@$(CHECK_CORE)
@@ -129,8 +151,17 @@ build/mipsel/selftest/cycles_selftest: toolchain/selftest/loops.S toolchain/self
 cycles-selftest: build/mipsel/selftest/cycles_selftest build/host/cyclecount
 	@$(CYCLES_SELFTEST)
 
-build/mipsel/cycle_harness: build/mipsel/bench/cycle_harness.o build/mipsel/libturf.a
+build/mipsel/cycle_harness: build/mipsel/bench/cycle_harness.o build/mipsel/libturf_ref.a build/mipsel/libturf.a
 	$(CXX_mipsel) $(TARGET_FLAGS_mipsel) -o $@ $^ $(LDFLAGS_mipsel)
+
+# The corpus packed for the wall/line step's cycles and benchmarks: frames and
+# camera readings in one binary file that qemu runs read without JSON
+# (bench/frame_pack.hpp).
+build/host/pack_frames: build/host/bench/pack_frames.o build/host/libturf_sim.a build/host/libturf.a
+	$(CXX_host) -o $@ $^
+build/corpus.pack: build/host/pack_frames build/corpus/index.json
+	build/host/pack_frames build/corpus $@
+-include build/mipsel/bench/cycle_harness.d build/host/bench/pack_frames.d
 
 # FUNCTION:STRIDE: each numerics function over its test grid (isqrt32's has
 # 1.5 M points: every 8th is enough for a median of a near-constant cost).
@@ -144,19 +175,35 @@ GEOMETRY_FUNCTIONS := camera_transform ground_point image_tilt
 geometry_cycles = for f in $(GEOMETRY_FUNCTIONS); do \
   toolchain/cycles $(1) --function turf::$$f -- build/mipsel/cycle_harness $$f || exit 1; done
 
-cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount
+# The wall/line step: the core over every LINES_CORE_STRIDE-th corpus frame,
+# the double reference (table and libm trig) over every LINES_REF_STRIDE-th,
+# a multiple of it (traced, the core alone over the whole corpus would take
+# about 8 min; docs/performance.md).
+LINES_CORE_STRIDE := 10
+LINES_REF_STRIDE := 100
+
+cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/corpus.pack
 	@echo "== VR4300 cycles per call of the numerics, each over its test grid (build/mipsel/cycle_harness)"
 	@$(call numerics_cycles,)
 	@echo "== VR4300 cycles per call of the camera geometry (thesis head-angle grid, Table 3.1 postures)"
 	@$(call geometry_cycles,)
+	@echo "== VR4300 cycles per call of the wall/line step (build/corpus.pack; bench/lines_cycles)"
+	@bench/lines_cycles build/mipsel/cycle_harness build/corpus.pack $(LINES_CORE_STRIDE) $(LINES_REF_STRIDE)
 
 numerics-table: build/host/turf build/mipsel/cycle_harness build/host/cyclecount
 	@$(call numerics_cycles,--format tsv) > build/numerics-cycles.tsv
 	@build/host/turf numerics --markdown --cycles build/numerics-cycles.tsv
 
 # ------------------------------------------------------------ benchmarks
-build/host/turf_bench: $(call objs,host,$(BENCH_SRC)) build/host/libturf_ref.a build/host/libturf.a
-	$(CXX_host) -o $@ $^ -lbenchmark -pthread
+# The host benchmark also times OpenCV's Hough (bench_lines.cpp) on the same
+# points; the core never links OpenCV, and the mipsel benchmark goes without it.
+build/host/turf_bench: $(call objs,host,$(BENCH_SRC)) build/host/libturf_ref.a build/host/libturf.a | setup-opencv
+	$(CXX_host) -o $@ $^ -lbenchmark -lopencv_imgproc -lopencv_core -pthread
+$(call objs,host,$(BENCH_SRC)): SIDE_CXXFLAGS += -DTURF_BENCH_OPENCV -isystem /usr/include/opencv4
+$(call objs,host,$(BENCH_SRC)): | setup-opencv
+.PHONY: setup-opencv
+setup-opencv: | setup-bench
+	@toolchain/setup opencv
 
 # Debian ships Google Benchmark for mipsel as a shared library only (multiarch),
 # so this one program is dynamic; -no-pie because the core is not PIC.
@@ -166,7 +213,7 @@ build/mipsel/turf_bench: $(call objs,mipsel,$(BENCH_SRC)) build/mipsel/libturf_r
 
 $(foreach a,host mipsel,$(call objs,$(a),$(BENCH_SRC))): | setup-bench
 
-bench: build/host/turf_bench build/mipsel/turf_bench
+bench: build/host/turf_bench build/mipsel/turf_bench build/corpus.pack
 	@echo "== host"
 	@build/host/turf_bench
 	@echo "== mipsel (qemu-user: host time of an emulation, only relative figures mean anything)"
@@ -199,9 +246,47 @@ pictures: build/host/turf
 	    >/dev/null || exit 1; \
 	  echo "docs/figures/sim_$$name.png"; done
 
+# ------------------------------------------------------------ accuracy
+# The thesis's wall/line experiments (docs/accuracy.md): Exp. 1 (line400),
+# Exp. 2 (touch) and Table 5.1 (table51) on both corpora (thesis-like noise
+# and clean) with both rule sets (the project's defaults and the thesis's);
+# tables and CSV files in build/accuracy, Exp. 2's plot in docs/figures.
+.PHONY: accuracy
+ACCURACY_DIR := build/accuracy
+ACCURACY_EXPERIMENTS := exp1 exp2 table51
+# Frames docs/accuracy.md shows (NAME:FRAME[:turf lines options]), drawn by `turf lines --png`.
+ACCURACY_PICTURES := t51_none_gradient:table51_none_p-15_t-05 \
+  t51_none_thesis:table51_none_p-15_t-05:--polarity:thesis:--edge-pixel:boundary \
+  t51_d150_hidden:table51_d150_p-30_t-15 t51_d100_robot_edge:table51_d100_p-30_t-15 \
+  exp1_far_stretch:line400_t-10_p+55
+accuracy: build/host/turf build/corpus/index.json build/corpus-clean/index.json | setup-plots
+	@mkdir -p $(ACCURACY_DIR) docs/figures && rm -f $(ACCURACY_DIR)/exp1-common-views.txt
+	@for c in corpus corpus-clean; do for r in default thesis; do for e in $(ACCURACY_EXPERIMENTS); do \
+	  build/host/turf lines-experiment $$e --corpus build/$$c --rules $$r --markdown \
+	    --csv $(ACCURACY_DIR)/$$e-$$c-$$r.csv --observations $(ACCURACY_DIR)/$$e-$$c-$$r-observations.csv \
+	    > $(ACCURACY_DIR)/$$e-$$c-$$r.md || { cat $(ACCURACY_DIR)/$$e-$$c-$$r.md; exit 1; }; \
+	  echo "== turf lines-experiment $$e --corpus build/$$c --rules $$r --markdown"; \
+	  cat $(ACCURACY_DIR)/$$e-$$c-$$r.md; echo; done; done; done
+	@for e in exp1 exp2; do \
+	  build/host/turf lines-experiment $$e --corpus build/corpus --actual-camera --markdown \
+	    --observations $(ACCURACY_DIR)/$$e-corpus-default-actual-camera-observations.csv \
+	    > $(ACCURACY_DIR)/$$e-corpus-default-actual-camera.md || exit 1; \
+	  echo "== turf lines-experiment $$e --corpus build/corpus --actual-camera --markdown (diagnostic)"; \
+	  cat $(ACCURACY_DIR)/$$e-corpus-default-actual-camera.md; echo; done
+	@echo "== Exp. 1 on the views both rule sets see"
+	@for c in corpus corpus-clean; do awk -F, -v corpus=$$c -f docs/plots/accuracy_common_views.awk \
+	  $(ACCURACY_DIR)/exp1-$$c-default-observations.csv $(ACCURACY_DIR)/exp1-$$c-thesis-observations.csv \
+	  | tee -a $(ACCURACY_DIR)/exp1-common-views.txt; done
+	gnuplot -e "dir='$(ACCURACY_DIR)'; out='docs/figures'" docs/plots/accuracy_exp2.gp
+	@echo "docs/figures/accuracy_exp2.png"
+	@for p in $(ACCURACY_PICTURES); do set -- $${p//:/ }; \
+	  build/host/turf lines build/corpus/$$2.pam $${@:3} --png docs/figures/accuracy_$$1.png > /dev/null || exit 1; \
+	  echo "docs/figures/accuracy_$$1.png"; done
+
 # ------------------------------------------------------------ main job
 # What turf does so far: its integer numerics against libm, the thesis's
-# error analysis reproduced, and one synthetic frame of the Table 5.1 scene.
+# error analysis reproduced, a synthetic frame of the Table 5.1 scene, and
+# the walls and lines of it and of an Exp. 1 frame.
 demo: build/host/turf
 	@echo "== integer numerics against libm (docs/numerics.md)"
 	@build/host/turf numerics
@@ -213,6 +298,14 @@ demo: build/host/turf
 	  --robot -795,185,90,red --robot -795,-115,90,blue --seed 1 -o build/demo/table51.pam --png build/demo/table51.png
 	@echo "   picture: build/demo/table51.png; the image point at the centre of the frame is on the field at:"
 	@build/host/turf ground --tilt -15 --pan 0 --roll 0 --posture forward2 43.5 29.5
+	@echo "== walls and lines of that frame, and their (lambda, zeta) from the robot (docs/lines.md)"
+	@build/host/turf lines build/demo/table51.pam --png build/demo/table51_lines.png
+	@echo "== thesis exp. 1: penalty line 1 at lambda = 400 mm, zeta = -30 deg (tilt -15, pan 0)"
+	@build/host/turf render --pose -550,0,-150 --tilt -15 --pan 0 --roll 0 --posture forward2 --seed 2 \
+	  -o build/demo/line400.pam >/dev/null
+	@build/host/turf lines build/demo/line400.pam --png build/demo/line400_lines.png
+	@echo "   pictures (points: left cyan, right magenta; segments: lines red, walls blue, unknown yellow):"
+	@echo "   build/demo/table51_lines.png build/demo/line400_lines.png"
 
 clean:
 	rm -rf build

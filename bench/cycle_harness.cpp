@@ -2,12 +2,26 @@
 // (every STRIDE-th point, default 1), for toolchain/cycles to count under
 // qemu-mipsel. Does nothing else between the calls, so every measured call is
 // the function alone (with what it calls itself). Built static for mipsel.
+//
+// cycle_harness MODE PACK [STRIDE]: the wall/line step over every STRIDE-th
+// frame of a frame pack (bench/frame_pack.hpp, build/corpus.pack), with the
+// default rules; per frame, the camera model and transform are made first
+// (not part of the step), then one call of the step (call k is frame
+// k * STRIDE: a frame without a transform is an error, not skipped):
+//   lines          turf::extract_lines (its stages are the functions it calls)
+//   ref_table      ref::extract_lines, Flavour::reference (the q14 trig table)
+//   ref_libm       ref::extract_lines, Flavour::ideal (libm cos/sin per vote)
+//   lines_points   no measurement: prints "INDEX POINTS DROPPED SEGMENTS" per
+//                  frame of the core's step (run it untraced: toolchain/qemu-run)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include "frame_pack.hpp"
+#include "reference/lines.hpp"
 #include "reference/numerics_grid.hpp"
 #include "turf/camera.hpp"
+#include "turf/lines.hpp"
 #include "turf/numerics.hpp"
 
 namespace {
@@ -50,6 +64,48 @@ void run_geometry(const char* name) {
       }
     }
   }
+}
+
+// The wall/line step over a frame pack (see the top of this file).
+int run_lines(const char* mode, const char* pack_path, std::uint32_t stride) {
+  const bool core = std::strcmp(mode, "lines") == 0, points = std::strcmp(mode, "lines_points") == 0;
+  const bool table = std::strcmp(mode, "ref_table") == 0, libm = std::strcmp(mode, "ref_libm") == 0;
+  if (!core && !points && !table && !libm) return -1;
+  static bench::FramePack pack;
+  if (!pack.open(pack_path)) return 1;
+  static bench::PackedFrame f;
+  static LineWorkspace workspace;
+  static LineResult result;
+  for (std::uint32_t i = 0; i < pack.count(); i += stride) {
+    if (!pack.read(i, &f)) {
+      std::fprintf(stderr, "cycle_harness: %s: cannot read frame %u\n", pack_path, i);
+      return 1;
+    }
+    const HeadAngles head = f.head();
+    if (core || points) {
+      CameraModel model{};
+      CameraTransform transform{};
+      if (make_camera_model(kErs1100Camera, f.kind, &model) != Status::ok ||
+          camera_transform(kErs1100, head, f.legs, &transform) != Status::ok) {
+        std::fprintf(stderr, "cycle_harness: frame %u: no camera transform\n", i);
+        return 1;
+      }
+      g_sink = static_cast<std::int32_t>(
+                   extract_lines(f.frame, transform, model, kDefaultLineParams, &workspace, &result)) +
+               result.count;
+      if (points) std::printf("%u %d %d %d\n", i, result.edge_points, result.edge_points_dropped, result.count);
+    } else {
+      ref::Transform transform{};
+      if (ref::camera_transform(kErs1100, head, f.legs, &transform) != Status::ok) {
+        std::fprintf(stderr, "cycle_harness: frame %u: no camera transform\n", i);
+        return 1;
+      }
+      const ref::LinesD d = ref::extract_lines(f.frame, transform, kErs1100Camera, f.kind, kDefaultLineParams,
+                                               table ? ref::Flavour::reference : ref::Flavour::ideal);
+      g_sink = static_cast<std::int32_t>(d.points.size() + d.segments.size());
+    }
+  }
+  return 0;
 }
 
 void run(const char* name, std::uint32_t stride) {
@@ -112,14 +168,23 @@ void run(const char* name, std::uint32_t stride) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 3) {
-    std::fprintf(stderr, "usage: cycle_harness FUNCTION [STRIDE]\n");
+  const bool lines = argc >= 2 && (std::strncmp(argv[1], "lines", 5) == 0 || std::strncmp(argv[1], "ref_", 4) == 0);
+  const int stride_arg = lines ? 3 : 2;
+  if (argc < stride_arg || argc > stride_arg + 1) {
+    std::fprintf(stderr,
+                 "usage: cycle_harness FUNCTION [STRIDE]\n"
+                 "       cycle_harness lines|ref_table|ref_libm|lines_points PACK [STRIDE]\n");
     return 2;
   }
-  const long stride = argc == 3 ? std::strtol(argv[2], nullptr, 10) : 1;
+  const long stride = argc == stride_arg + 1 ? std::strtol(argv[stride_arg], nullptr, 10) : 1;
   if (stride < 1) {
     std::fprintf(stderr, "cycle_harness: STRIDE must be >= 1\n");
     return 2;
+  }
+  if (lines) {
+    const int status = run_lines(argv[1], argv[2], static_cast<std::uint32_t>(stride));
+    if (status < 0) std::fprintf(stderr, "cycle_harness: unknown mode '%s'\n", argv[1]);
+    return status < 0 ? 2 : status;
   }
   run(argv[1], static_cast<std::uint32_t>(stride));
   return 0;

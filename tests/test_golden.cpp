@@ -11,7 +11,13 @@
 #include <cstdint>
 #include <cstdio>
 
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "corpus_files.hpp"
 #include "reference/numerics_grid.hpp"
+#include "turf/lines.hpp"
 #include "turf/numerics.hpp"
 #include "turf/tables.hpp"
 
@@ -96,6 +102,63 @@ std::uint64_t digest_tables() {
   return d.h;
 }
 
+// The wall/line step over a fixed frame set: every 50th frame of the
+// rendered corpus (55 frames of every scenario), with the frames' own bytes
+// digested first so that a changed corpus is told apart from a changed core.
+struct LineDigests {
+  std::uint64_t frames, lines;
+};
+
+LineDigests digest_line_frames() {
+  std::vector<std::string> names;
+  std::string error;
+  if (!testing::corpus_names(testing::kCorpusDir, &names, &error)) return LineDigests{0, 0};
+  Digest frames, lines;
+  auto w = std::make_unique<LineWorkspace>();
+  auto file = std::make_unique<testing::CorpusFile>();
+  for (std::size_t i = 0; i < names.size(); i += 50) {
+    if (!testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) return LineDigests{0, 0};
+    for (int y = 0; y < kImageHeight; ++y) {
+      for (int x = 0; x < kImageWidth; ++x) {
+        frames.add(static_cast<std::uint32_t>(file->frame.y[y][x] | file->frame.c[y][x] << 8));
+      }
+    }
+    CameraModel model{};
+    CameraTransform t{};
+    (void)make_camera_model(kErs1100Camera, file->kind, &model);
+    (void)camera_transform(kErs1100, testing::reading_head(file->reading), testing::reading_legs(file->reading), &t);
+    LineResult r{};
+    lines.add(static_cast<std::uint32_t>(extract_lines(file->frame, t, model, kDefaultLineParams, w.get(), &r)));
+    const EdgePoints& p = w->points;
+    lines.add(p.count);
+    for (int k = 0; k < p.count; ++k) {
+      lines.add(p.points[k].x);
+      lines.add(p.points[k].y);
+      lines.add(static_cast<std::uint32_t>(p.points[k].polarity) | static_cast<std::uint32_t>(p.points[k].axis) << 8);
+    }
+    for (const HoughAccumulator& acc : w->hough.acc) {
+      for (const auto& row : acc.cells) {
+        for (const HoughCount cell : row) lines.add(static_cast<std::uint32_t>(cell));
+      }
+    }
+    lines.add(r.count);
+    for (int k = 0; k < r.count; ++k) {
+      const LineSegment& s = r.segments[k];
+      const LineObservation& o = r.observations[k];
+      for (const std::int32_t v : {s.m, s.rho, s.votes, s.reliability, s.x0, s.y0, s.x1, s.y1,
+                                   static_cast<std::int32_t>(s.kind), o.end[0].x, o.end[0].y, o.end[1].x,
+                                   o.end[1].y, o.lambda}) {
+        lines.add(v);
+      }
+      lines.add(o.zeta.bam);
+      lines.add(static_cast<std::uint32_t>(o.status));
+    }
+  }
+  return LineDigests{frames.h, lines.h};
+}
+
+std::uint64_t digest_lines() { return digest_line_frames().lines; }
+
 const Golden kGolden[] = {
     {"sincos_q30", digest_sincos, 0x349031de6cbc5fa4ull},
     {"atan2_angle", digest_atan2, 0x6f581003c23bf1f7ull},
@@ -104,15 +167,22 @@ const Golden kGolden[] = {
     {"exp_neg_q30", digest_exp, 0x343645cc10681431ull},
     {"div_round", digest_division, 0x69a06fc93ebdeb13ull},
     {"kHoughTrig", digest_tables, 0x67ccafcc9e2d799aull},
+    {"extract_lines", digest_lines, 0x1930ed3e9b295de4ull},
 };
 
+// The corpus frames the extract_lines digest is over.
+constexpr std::uint64_t kGoldenLineFrames = 0x84073ec62a2cd7dcull;
+
 TEST(Golden, CoreOutputsAreTheSameBitsOnEveryIsa) {
+  ASSERT_EQ(digest_line_frames().frames, kGoldenLineFrames)
+      << "the corpus (build/corpus) is not the one the golden digest was made from: re-render it, or update the digests";
   for (const Golden& g : kGolden) {
     EXPECT_EQ(g.compute(), g.expected) << g.name;
   }
 }
 
 TEST(Golden, DISABLED_PrintDigests) {
+  std::printf("    kGoldenLineFrames = 0x%016llxull\n", static_cast<unsigned long long>(digest_line_frames().frames));
   for (const Golden& g : kGolden) {
     std::printf("    {\"%s\", ..., 0x%016llxull},\n", g.name, static_cast<unsigned long long>(g.compute()));
   }

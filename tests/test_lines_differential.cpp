@@ -6,6 +6,7 @@
 // nothing quantized): what fixed point costs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -157,6 +158,76 @@ TEST(LinesDifferential, CoreMatchesTheReferenceStageByStage) { run_corpus(kDefau
 
 TEST(LinesDifferential, CoreMatchesTheReferenceWithTheThesisRules) {
   run_corpus(kThesisLineParams, "thesis rules");
+}
+
+// What fixed point costs: the core against the ideal reference (unrounded
+// sub-pixel offsets, libm cos/sin), each from the frame. A peak moves to a
+// neighbouring cell where a few votes round the other way (peaks are often
+// near ties in an 88 x 60 image); it rarely moves to another line. Where the
+// peaks agree or are neighbours, the observations differ by what the
+// 1/16 px grid and the q14 table move a segment's two extreme points.
+TEST(LinesDifferential, WhatFixedPointCostsAgainstTheIdealReference) {
+  std::vector<std::string> names;
+  std::string error;
+  ASSERT_TRUE(testing::corpus_names(testing::kCorpusDir, &names, &error)) << error;
+  auto w = std::make_unique<LineWorkspace>();
+  auto file = std::make_unique<CorpusFile>();
+  long peaks = 0, equal = 0, neighbour = 0, compared = 0;
+  std::vector<double> lambda_diffs, zeta_diffs;
+  for (std::size_t i = 0; i < names.size(); i += static_cast<std::size_t>(testing::corpus_stride())) {
+    ASSERT_TRUE(testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) << error;
+    const HeadAngles head = testing::reading_head(file->reading);
+    const LegHeights legs = testing::reading_legs(file->reading);
+    CameraModel model{};
+    CameraTransform t{};
+    ref::Transform rt{};
+    ASSERT_EQ(make_camera_model(kErs1100Camera, file->kind, &model), Status::ok);
+    ASSERT_EQ(camera_transform(kErs1100, head, legs, &t), Status::ok);
+    ASSERT_EQ(ref::camera_transform(kErs1100, head, legs, &rt), Status::ok);
+    LineResult r{};
+    ASSERT_EQ(extract_lines(file->frame, t, model, kDefaultLineParams, w.get(), &r), Status::ok);
+    const ref::LinesD ideal =
+        ref::extract_lines(file->frame, rt, kErs1100Camera, file->kind, kDefaultLineParams, ref::Flavour::ideal);
+    for (int p = 0; p < kPolarities; ++p) {
+      const HoughPeak& a = r.peaks[p];
+      const HoughPeak& b = ideal.hough.peaks[p];
+      if (a.votes < 10 && b.votes < 10) continue;  // no line the thesis would keep
+      ++peaks;
+      const int dm = std::abs(a.m - b.m), dr = std::abs(a.rho - b.rho);
+      const bool same = dm == 0 && dr == 0, near = (dm <= 1 || dm == kHoughAngles - 1) && dr <= 1;
+      equal += same;
+      neighbour += near && !same;
+      if (!near) continue;
+      // The two segments of this polarity, when both are usable.
+      const LineObservation* o = nullptr;
+      const ref::ObservationD* q = nullptr;
+      for (int k = 0; k < r.count; ++k) {
+        if (static_cast<int>(r.segments[k].polarity) == p) o = &r.observations[k];
+      }
+      for (std::size_t k = 0; k < ideal.segments.size(); ++k) {
+        if (static_cast<int>(ideal.segments[k].polarity) == p) q = &ideal.observations[k];
+      }
+      if (o == nullptr || q == nullptr || o->status != Status::ok || q->status != Status::ok) continue;
+      ++compared;
+      lambda_diffs.push_back(std::fabs(o->lambda / 16.0 - q->lambda_mm));
+      zeta_diffs.push_back(std::fabs(wrap_deg(angle_to_deg_q16(o->zeta) / 65536.0 - q->zeta_deg)));
+    }
+  }
+  ASSERT_GT(compared, 0);
+  std::sort(lambda_diffs.begin(), lambda_diffs.end());
+  std::sort(zeta_diffs.begin(), zeta_diffs.end());
+  const auto at = [](const std::vector<double>& v, double q) {
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+  };
+  std::printf("  ideal reference: of %ld peaks with 10 votes or more, %ld in the same cell, %ld in a neighbouring one,"
+              " %ld elsewhere;\n    %ld observations of same or neighbouring peaks: |lambda| median %.3f, 95%% %.3f,"
+              " worst %.3f mm; |zeta| median %.4f, 95%% %.4f, worst %.4f deg\n",
+              peaks, equal, neighbour, peaks - equal - neighbour, compared, at(lambda_diffs, 0.5),
+              at(lambda_diffs, 0.95), lambda_diffs.back(), at(zeta_diffs, 0.5), at(zeta_diffs, 0.95),
+              zeta_diffs.back());
+  EXPECT_LE((peaks - equal - neighbour) * 20, peaks);  // another line: at most one peak in twenty
+  EXPECT_LE(at(lambda_diffs, 0.95), 5.0);
+  EXPECT_LE(at(zeta_diffs, 0.95), 0.5);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // camera-effect knobs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -191,6 +192,115 @@ TEST(SyntheticCamera, TruthSegmentsProjectOntoTheirEdges) {
               worst);
   EXPECT_GT(edges, 50);
   EXPECT_LE(worst, 2.0);
+}
+
+// The part of segment s (x0, y0, x1, y1) inside the rectangle [x0, x1] x [y0, y1]: its length.
+double length_inside(const std::array<double, 4>& s, double rx0, double ry0, double rx1, double ry1) {
+  const double dx = s[2] - s[0], dy = s[3] - s[1];
+  double t0 = 0, t1 = 1;
+  const double p[4] = {-dx, dx, -dy, dy}, q[4] = {s[0] - rx0, rx1 - s[0], s[1] - ry0, ry1 - s[1]};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return 0;
+      continue;
+    }
+    const double r = q[k] / p[k];
+    if (p[k] < 0) t0 = std::max(t0, r);
+    if (p[k] > 0) t1 = std::min(t1, r);
+  }
+  return t1 > t0 ? (t1 - t0) * std::hypot(dx, dy) : 0;
+}
+
+const TruthEdge* find_edge(const Truth& truth, int j, const std::string& which) {
+  for (const TruthLine& l : truth.lines) {
+    if (l.j != j) continue;
+    for (const TruthEdge& e : l.edges) {
+      if (e.which == which) return &e;
+    }
+  }
+  return nullptr;
+}
+
+// TruthEdge::visible_px: with nothing on the field every edge in the image
+// is fully visible; a robot standing between the lens and a line hides a
+// part of it no longer than the line's stretch inside the robot's image
+// (the bounding rectangle of its parts' projected corners, computed here
+// independently of the renderer's ray casting); a robot beyond the line
+// hides nothing of it.
+TEST(SyntheticCamera, VisiblePxCountsOnlyWhatTheLensSees) {
+  int edges = 0;
+  for (double pan : {-30.0, 0.0, 30.0}) {
+    for (double tilt : {-30.0, -15.0, 0.0}) {
+      Frame f{};
+      Truth t;
+      std::string error;
+      ASSERT_TRUE(render(line400(tilt, pan, RenderSettings::clean()), &f, &t, &error)) << error;
+      for (const TruthLine& l : t.lines) {
+        for (const TruthEdge& e : l.edges) {
+          const double length = std::hypot(e.segment[2] - e.segment[0], e.segment[3] - e.segment[1]);
+          if (!e.in_image) {
+            EXPECT_EQ(e.visible_px, 0.0);
+            continue;
+          }
+          ++edges;
+          EXPECT_NEAR(e.visible_px, length, 1e-9) << l.name << " " << e.which << " tilt " << tilt << " pan " << pan;
+        }
+      }
+    }
+  }
+  EXPECT_GT(edges, 10);
+
+  // line400, tilt -15, pan 0: the robot looks at penalty line 1 (x = -950)
+  // ahead and to the right; a robot across the view halfway there, then one
+  // 200 mm beyond the line.
+  RenderRequest req = line400(-15, 0, RenderSettings::clean());
+  Frame f{};
+  Truth free_view, blocked, beyond;
+  std::string error;
+  ASSERT_TRUE(render(req, &f, &free_view, &error)) << error;
+  const OtherRobot robot{Pose{-850, -20, 90}, Team::red};
+  req.scene.robots = {robot};
+  ASSERT_TRUE(render(req, &f, &blocked, &error)) << error;
+  req.scene.robots = {OtherRobot{Pose{-1150, -20, 90}, Team::blue}};
+  ASSERT_TRUE(render(req, &f, &beyond, &error)) << error;
+
+  const ref::Transform t = actual_transform(blocked);
+  double rx0 = 1e300, ry0 = 1e300, rx1 = -1e300, ry1 = -1e300;
+  for (const RobotPart& part : kRobotPartsGeometry) {
+    for (double x : {part.x0, part.x1}) {
+      for (double y : {part.y0, part.y1}) {
+        for (double z : {part.z0, part.z1}) {
+          double fx = 0, fy = 0, xr = 0, yr = 0, px = 0, py = 0;
+          robot_to_field(robot.pose, x, y, &fx, &fy);
+          field_to_robot(req.pose, fx, fy, &xr, &yr);
+          const double p[3] = {xr, yr, z};
+          ASSERT_EQ(ref::project(t, kErs1100Camera, CameraKind::pinhole, p, &px, &py), Status::ok);
+          rx0 = std::min(rx0, px);
+          ry0 = std::min(ry0, py);
+          rx1 = std::max(rx1, px);
+          ry1 = std::max(ry1, py);
+        }
+      }
+    }
+  }
+  for (const char* which : {"near edge", "centre", "far edge"}) {
+    const TruthEdge* a = find_edge(free_view, 9, which);
+    const TruthEdge* b = find_edge(blocked, 9, which);
+    const TruthEdge* c = find_edge(beyond, 9, which);
+    ASSERT_TRUE(a != nullptr && b != nullptr && c != nullptr) << which;
+    ASSERT_TRUE(a->in_image && b->in_image && c->in_image) << which;
+    const double length = std::hypot(b->segment[2] - b->segment[0], b->segment[3] - b->segment[1]);
+    const double hidden = length - b->visible_px;
+    const double inside = length_inside(b->segment, rx0, ry0, rx1, ry1);
+    std::printf("  penalty line 1, %s: %.1f px long, %.1f px visible behind a robot (its image spans %.1f px of it), "
+                "%.1f px with a robot beyond the line\n",
+                which, length, b->visible_px, inside, c->visible_px);
+    EXPECT_NEAR(a->visible_px, length, 1e-9) << which;
+    EXPECT_GT(hidden, 10.0) << which << ": the robot hides a stretch of the line";
+    EXPECT_GT(b->visible_px, 10.0) << which << ": the line reaches out beside the robot";
+    EXPECT_LE(hidden, inside + kVisibleStepPx) << which << ": only the robot's image hides anything";
+    EXPECT_NEAR(c->visible_px, length, 1e-9) << which << ": a robot beyond the line hides none of it";
+  }
 }
 
 TEST(SyntheticCamera, SameSeedSameBytes) {

@@ -2,7 +2,8 @@
 // of named functions in a static mipsel program, from a qemu-user trace.
 //
 //   qemu-mipsel -d in_asm,exec,nochain -D LOG PROGRAM      (toolchain/cycles runs it)
-//   cyclecount --objdump DUMP [--format text|tsv] --function NAME... < LOG
+//   cyclecount --objdump DUMP [--format text|tsv] [--per-call FILE] [--allow-non-vr4300 CYCLES]
+//              --function NAME... < LOG
 //
 // DUMP is `objdump -d -z -M no-aliases -C --no-show-raw-insn PROGRAM` (-z:
 // runs of zero words, i.e. NOPs, are listed rather than elided as "..."). The trace
@@ -27,6 +28,17 @@
 // Any executed instruction the VR4300 lacks (MIPS32/64 additions such as mul,
 // clz, movn, movz, madd, seb, ext, ins, rdhwr, pref) inside a measured call is
 // an error: exit status 3 with the addresses.
+//
+// Options:
+//   --per-call FILE          also writes every measured call, in order, to FILE:
+//                            "function call insns cycles non_vr4300" (TSV).
+//   --allow-non-vr4300 C     for code that is not the target's (Debian's MIPS32r2
+//                            libc and libm under the double reference): such
+//                            instructions are counted at C cycles each instead of
+//                            rejected, and the report says how many there were,
+//                            by mnemonic (text) or in an extra last column
+//                            "non_vr4300" (tsv: the median per call). Without it
+//                            they stay an error.
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -153,6 +165,7 @@ bool first_operand_read(const std::string& m) {
       "sb",   "sh",   "sw",    "swl",  "swr",  "sd",   "sdl",  "sdr",   "sc",    "scd",
       "swc1", "sdc1", "mult",  "multu", "div", "divu", "dmult", "dmultu", "ddiv", "ddivu",
       "mthi", "mtlo", "mtc1",  "dmtc1", "ctc1", "mtc0", "dmtc0", "jr",    "teq",   "tne",
+      "mthc1",  // MIPS32r2 (only with --allow-non-vr4300): reads its GPR like mtc1
       "tge",  "tgeu", "tlt",   "tltu", "teqi", "tnei", "tgei", "tgeiu", "tlti",  "tltiu"};
   if (s.count(m)) return true;
   if (starts_with(m, "c.")) return true;  // FPU compare writes the condition bit
@@ -270,10 +283,12 @@ struct Measure {
   bool active = false;
   int start_depth = 0;
   std::uint64_t cur_insns = 0, cur_cycles = 0;
-  std::vector<std::uint64_t> insns_per_call, cycles_per_call;
+  std::uint64_t cur_foreign = 0;
+  std::vector<std::uint64_t> insns_per_call, cycles_per_call, foreign_per_call;
   std::uint64_t load_stalls = 0, latency_cycles = 0;
   std::map<std::string, std::uint64_t> histogram;
   std::map<std::uint32_t, std::uint64_t> forbidden;  // address -> times executed
+  std::map<std::string, std::uint64_t> foreign;      // non-VR4300 mnemonic -> times executed
 };
 
 std::uint64_t median(std::vector<std::uint64_t> v) {
@@ -284,15 +299,17 @@ std::uint64_t median(std::vector<std::uint64_t> v) {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: cyclecount --objdump DUMP [--format text|tsv] --function NAME... < QEMU_LOG\n");
+               "usage: cyclecount --objdump DUMP [--format text|tsv] [--per-call FILE] [--allow-non-vr4300 CYCLES]\n"
+               "                  --function NAME... < QEMU_LOG\n");
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dump_path, format = "text";
+  std::string dump_path, format = "text", per_call_path;
   std::vector<std::string> queries;
+  int foreign_cost = 0;  // 0: non-VR4300 instructions are errors
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--objdump" && i + 1 < argc) {
@@ -301,6 +318,13 @@ int main(int argc, char** argv) {
       queries.push_back(argv[++i]);
     } else if (a == "--format" && i + 1 < argc) {
       format = argv[++i];
+    } else if (a == "--per-call" && i + 1 < argc) {
+      per_call_path = argv[++i];
+    } else if (a == "--allow-non-vr4300" && i + 1 < argc) {
+      char* end = nullptr;
+      const long c = std::strtol(argv[++i], &end, 10);
+      if (*end != '\0' || c < 1 || c > 1000) return usage();
+      foreign_cost = static_cast<int>(c);
     } else {
       return usage();
     }
@@ -397,7 +421,7 @@ int main(int argc, char** argv) {
       Measure& m = measures[e->second];
       m.active = true;
       m.start_depth = depth;
-      m.cur_insns = m.cur_cycles = 0;
+      m.cur_insns = m.cur_cycles = m.cur_foreign = 0;
     }
 
     bool any_active = false;
@@ -414,14 +438,20 @@ int main(int argc, char** argv) {
         stall = 1;
       }
       if (any_active) {
+        // A non-VR4300 instruction costs foreign_cost when allowed (else it is an error).
+        const int cycles = in.vr4300 || foreign_cost == 0 ? in.cycles : foreign_cost;
         for (Measure& m : measures) {
           if (!m.active) continue;
           ++m.cur_insns;
-          m.cur_cycles += static_cast<std::uint64_t>(in.cycles + stall);
+          m.cur_cycles += static_cast<std::uint64_t>(cycles + stall);
           m.load_stalls += static_cast<std::uint64_t>(stall);
-          m.latency_cycles += static_cast<std::uint64_t>(in.cycles - 1);
+          m.latency_cycles += static_cast<std::uint64_t>(cycles - 1);
           ++m.histogram[in.mnemonic];
-          if (!in.vr4300) ++m.forbidden[addr];
+          if (!in.vr4300) {
+            ++m.forbidden[addr];
+            ++m.foreign[in.mnemonic];
+            ++m.cur_foreign;
+          }
         }
       }
       if (in.call) ++depth_change;
@@ -438,6 +468,7 @@ int main(int argc, char** argv) {
         m.active = false;
         m.insns_per_call.push_back(m.cur_insns);
         m.cycles_per_call.push_back(m.cur_cycles);
+        m.foreign_per_call.push_back(m.cur_foreign);
       }
     }
   }
@@ -447,8 +478,29 @@ int main(int argc, char** argv) {
   }
 
   int status = 0;
+  if (!per_call_path.empty()) {
+    std::FILE* f = std::fopen(per_call_path.c_str(), "w");
+    if (f == nullptr) {
+      std::fprintf(stderr, "cyclecount: cannot write %s\n", per_call_path.c_str());
+      return 2;
+    }
+    std::fprintf(f, "function\tcall\tinsns\tcycles\tnon_vr4300\n");
+    for (const Measure& m : measures) {
+      for (std::size_t i = 0; i < m.cycles_per_call.size(); ++i) {
+        std::fprintf(f, "%s\t%zu\t%llu\t%llu\t%llu\n", m.query.c_str(), i,
+                     static_cast<unsigned long long>(m.insns_per_call[i]),
+                     static_cast<unsigned long long>(m.cycles_per_call[i]),
+                     static_cast<unsigned long long>(m.foreign_per_call[i]));
+      }
+    }
+    if (std::fclose(f) != 0) {
+      std::fprintf(stderr, "cyclecount: cannot write %s\n", per_call_path.c_str());
+      return 2;
+    }
+  }
   if (format == "tsv") {
-    std::printf("function\tcalls\tinsns_median\tinsns_min\tinsns_max\tcycles_median\tcycles_min\tcycles_max\n");
+    std::printf("function\tcalls\tinsns_median\tinsns_min\tinsns_max\tcycles_median\tcycles_min\tcycles_max%s\n",
+                foreign_cost != 0 ? "\tnon_vr4300" : "");
   }
   for (Measure& m : measures) {
     const std::size_t calls = m.cycles_per_call.size();
@@ -462,11 +514,13 @@ int main(int argc, char** argv) {
     };
     const auto ins = lo_hi(m.insns_per_call), cyc = lo_hi(m.cycles_per_call);
     if (format == "tsv") {
-      std::printf("%s\t%zu\t%llu\t%llu\t%llu\t%llu\t%llu\t%llu\n", m.query.c_str(), calls,
+      std::printf("%s\t%zu\t%llu\t%llu\t%llu\t%llu\t%llu\t%llu", m.query.c_str(), calls,
                   static_cast<unsigned long long>(median(m.insns_per_call)),
                   static_cast<unsigned long long>(ins.first), static_cast<unsigned long long>(ins.second),
                   static_cast<unsigned long long>(median(m.cycles_per_call)),
                   static_cast<unsigned long long>(cyc.first), static_cast<unsigned long long>(cyc.second));
+      if (foreign_cost != 0) std::printf("\t%llu", static_cast<unsigned long long>(median(m.foreign_per_call)));
+      std::printf("\n");
     } else {
       std::printf("function %s [0x%08x, 0x%08x)\n", m.symbol.name.c_str(), m.symbol.start, m.symbol.end);
       std::printf("  calls                 %zu\n", calls);
@@ -493,6 +547,22 @@ int main(int argc, char** argv) {
                     calls ? static_cast<double>(hist[i].first) / static_cast<double>(calls) : 0.0);
       }
       std::printf("\n");
+      if (foreign_cost != 0) {
+        std::uint64_t total_foreign = 0;
+        for (std::uint64_t v : m.foreign_per_call) total_foreign += v;
+        const auto fr = lo_hi(m.foreign_per_call);
+        std::printf("  non-VR4300 instructions (--allow-non-vr4300: %d cycles each) per call median %llu  min %llu"
+                    "  max %llu  (total %llu)",
+                    foreign_cost, static_cast<unsigned long long>(median(m.foreign_per_call)),
+                    static_cast<unsigned long long>(fr.first), static_cast<unsigned long long>(fr.second),
+                    static_cast<unsigned long long>(total_foreign));
+        std::size_t k = 0;
+        for (const auto& kv : m.foreign) {
+          std::printf("%s %s %.2f", k++ % 8 == 0 ? "\n   " : "", kv.first.c_str(),
+                      calls ? static_cast<double>(kv.second) / static_cast<double>(calls) : 0.0);
+        }
+        std::printf("\n");
+      }
     }
     if (m.active) {
       std::fprintf(stderr, "cyclecount: %s: a call did not return before the trace ended\n", m.query.c_str());
@@ -502,6 +572,7 @@ int main(int argc, char** argv) {
       status = status ? status : 4;
     }
     for (const auto& kv : m.forbidden) {
+      if (foreign_cost != 0) break;  // counted and reported above
       std::fprintf(stderr, "cyclecount: error: %s executes '%s' at 0x%08x (%llu times): not a VR4300 instruction\n",
                    m.query.c_str(), prog.insns[kv.first].mnemonic.c_str(), kv.first,
                    static_cast<unsigned long long>(kv.second));

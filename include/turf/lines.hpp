@@ -99,8 +99,12 @@ constexpr int kPolarities = 2;
 // horizontal, eq. 2.3.3 vertical); the other coordinate is the pixel centre.
 enum class EdgeAxis : std::uint8_t { horizontal, vertical };
 
+// x and y are subpx_q8 values held in 16 bits (the image's extent, -128 ..
+// 22,400, fits): 10 bytes a point.
+using subpx_q8_16 = std::int16_t;
+
 struct EdgePoint {
-  subpx_q8 x, y;           // the point on the edge, on the 1/16 px grid
+  subpx_q8_16 x, y;        // the point on the edge, on the 1/16 px grid
   std::uint8_t px, py;     // the pixel it lies in (|x - 256 px| <= 128, same for y)
   EdgeAxis axis;
   std::int8_t bright;      // +1 or -1: the brighter side is toward +axis or -axis

@@ -12,6 +12,7 @@ int error_analysis_command(int argc, char** argv);
 int render_command(int argc, char** argv);
 int corpus_command(int argc, char** argv);
 int lines_command(int argc, char** argv);
+int lines_experiment_command(int argc, char** argv);
 
 }  // namespace cli
 }  // namespace turf

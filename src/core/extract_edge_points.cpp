@@ -122,8 +122,8 @@ Status extract_edge_points(const Frame& frame, const LineParams& params, EdgeWor
       }
       const std::int32_t offset = step * offset_toward_bright_q4(dark, im.lum(cx, cy), bright) * kEdgeSubpxStep;
       EdgePoint& e = out->points[count++];
-      e.x = cx * kSubpxOne + (axis == EdgeAxis::horizontal ? offset : 0);
-      e.y = cy * kSubpxOne + (axis == EdgeAxis::vertical ? offset : 0);
+      e.x = static_cast<subpx_q8_16>(cx * kSubpxOne + (axis == EdgeAxis::horizontal ? offset : 0));
+      e.y = static_cast<subpx_q8_16>(cy * kSubpxOne + (axis == EdgeAxis::vertical ? offset : 0));
       e.px = static_cast<std::uint8_t>(cx);
       e.py = static_cast<std::uint8_t>(cy);
       e.axis = axis;

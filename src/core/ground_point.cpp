@@ -31,8 +31,8 @@ Status field_point(const CameraTransform& transform, const CameraModel& camera, 
                    int frac_bits, std::int32_t* gx, std::int32_t* gy) noexcept {
   constexpr int kUp = kFinePixelShift - kSubpxShift;  // q8 to q16
   const std::int32_t half = 1 << (kFinePixelShift - 1);
-  if (x < -half || x > ((camera.width - 1) << kFinePixelShift) + half || y < -half ||
-      y > ((camera.height - 1) << kFinePixelShift) + half) {
+  if (x < -half || x > (camera.width - 1) * (1 << kFinePixelShift) + half || y < -half ||
+      y > (camera.height - 1) * (1 << kFinePixelShift) + half) {
     return Status::outside_image;
   }
   const mm_q16 t34 = transform.t[2];

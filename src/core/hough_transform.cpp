@@ -36,12 +36,12 @@ void fill_tables(int m0, Table* tables) {
     std::int32_t v = row_bias(k);
     for (std::int32_t& e : t.column) {  // x = 16 X
       e = v;
-      v += c << kEdgeSubpxShift;
+      v += c * (1 << kEdgeSubpxShift);
     }
     v = 0;
     for (std::int32_t& e : t.row) {  // y = 16 Y
       e = v;
-      v += s << kEdgeSubpxShift;
+      v += s * (1 << kEdgeSubpxShift);
     }
     for (int j = 0; j <= 2 * kOffsets; ++j) {
       t.offset_x[j] = (j - kOffsets) * c;

@@ -11,9 +11,11 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool field(const Frame& f, int x, int y) { return (f.c[y][x] & kCdtDarkGreen) != 0; }
-double lum(const Frame& f, int x, int y) { return f.y[y][x]; }
 bool inside(int x, int y) { return x >= 0 && x < kImageWidth && y >= 0 && y < kImageHeight; }
+// Only ever read inside the image (the rules look outside it never); NaN
+// would poison any comparison that did.
+bool field(const Frame& f, int x, int y) { return inside(x, y) && (f.c[y][x] & kCdtDarkGreen) != 0; }
+double lum(const Frame& f, int x, int y) { return inside(x, y) ? f.y[y][x] : std::nan(""); }
 
 // cos and sin of theta_m: the q14 table (what the thesis and the core vote
 // with) or libm.

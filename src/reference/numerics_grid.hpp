@@ -146,7 +146,7 @@ constexpr WideDivision wide_division_point(std::uint32_t i) noexcept {
   std::int64_t den = static_cast<std::int64_t>(b >> (b % 31)) + 1;  // 1 .. 2^32
   if (den > INT32_MAX) den = INT32_MAX;
   if (c & 1u) den = -den;
-  std::int64_t q0 = static_cast<std::int64_t>(a >> (c % 32 + 1));   // 0 .. 2^31
+  std::int64_t q0 = static_cast<std::int64_t>(std::uint64_t{a} >> (c % 32 + 1));  // 0 .. 2^31
   if (c & 2u) q0 = -q0;
   if (i % 64 == 0) q0 *= 3;  // some quotients beyond int32
   const std::int64_t span = den < 0 ? -den : den;

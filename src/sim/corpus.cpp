@@ -69,8 +69,8 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
   }
   // Sec. 5.3.4, Table 5.1: at (-550, 0, 180), penalty line 1 400 mm ahead;
   // two robots side by side, a 50 mm gap straight ahead, standing across the
-  // view (facing +y), d mm beyond the line; pan -60..60 step 15, tilt
-  // -35..15 step 10.
+  // view (facing +y), d mm before the line (on the observer's side); pan
+  // -60..60 step 15, tilt -35..15 step 10.
   for (int d = -50; d <= 250; d += 50) {
     for (int pan = -60; pan <= 60; pan += 15) {
       for (int tilt = -35; tilt <= 15; tilt += 10) {

@@ -130,9 +130,12 @@ bool clip_to_image(std::array<double, 4>* s) {
 bool image_segment(const Rig& rig, const Vec3& a, const Vec3& b, std::array<double, 4>* out) {
   double ca = rig.camera_x(a), cb = rig.camera_x(b);
   Vec3 p = a, q = b;
-  if (ca < kFront && cb < kFront) return false;
-  if (ca < kFront) p = a + ((kFront - ca) / (cb - ca)) * (b - a);
-  if (cb < kFront) q = a + ((kFront - ca) / (cb - ca)) * (b - a);
+  // Clipped to twice the margin: a point clipped to exactly kFront can round
+  // to just behind it and fail project().
+  const double clip_at = 2 * kFront;
+  if (ca < clip_at && cb < clip_at) return false;
+  if (ca < clip_at) p = a + ((clip_at - ca) / (cb - ca)) * (b - a);
+  if (cb < clip_at) q = a + ((clip_at - ca) / (cb - ca)) * (b - a);
   std::array<double, 4> s{};
   if (!rig.project(p, &s[0], &s[1]) || !rig.project(q, &s[2], &s[3])) return false;
   if (!clip_to_image(&s)) return false;
@@ -170,9 +173,31 @@ bool line_in_field(const World& world, double nx, double ny, double rho, Vec3* a
   return true;
 }
 
+// The image length of the parts of the floor segment's image s that the lens
+// really sees (TruthEdge::visible_px): s in pieces of at most kVisibleStepPx,
+// the ray through each piece's midpoint cast into the world; the piece counts
+// when the first thing it hits lies within kVisibleToleranceMm of its floor
+// point (for a wall's foot that may be the wall itself, at the foot).
+double visible_length(const World& world, const Rig& rig, const std::array<double, 4>& s) {
+  const double dx = s[2] - s[0], dy = s[3] - s[1];
+  const double length = std::hypot(dx, dy);
+  if (length == 0) return 0;
+  const int pieces = std::max(1, static_cast<int>(std::ceil(length / kVisibleStepPx)));
+  int seen = 0;
+  for (int k = 0; k < pieces; ++k) {
+    const double f = (k + 0.5) / pieces;
+    const Vec3 d = rig.ray(s[0] + f * dx, s[1] + f * dy);
+    if (d.z >= 0) continue;  // no floor point (cannot happen inside a floor segment's image)
+    const double t_floor = -rig.lens.z / d.z;
+    const Hit h = world.intersect(rig.lens, d);
+    if (std::fabs(t_floor - h.t) * std::sqrt(dot(d, d)) <= kVisibleToleranceMm) ++seen;
+  }
+  return length * seen / pieces;
+}
+
 TruthEdge make_edge(const World& world, const Rig& rig, const Pose& pose, const std::string& which, double nx,
                     double ny, double rho) {
-  TruthEdge e{which, 0, 0, false, {{0, 0, 0, 0}}};
+  TruthEdge e{which, 0, 0, false, {{0, 0, 0, 0}}, 0};
   // (lambda, zeta) of the robot against this line (eq. 4.3.7-4.3.10): the foot
   // of the perpendicular from the robot, in the robot's frame.
   const double off = nx * pose.x_mm + ny * pose.y_mm - rho;
@@ -182,6 +207,7 @@ TruthEdge make_edge(const World& world, const Rig& rig, const Pose& pose, const 
   e.zeta_deg = deg(std::atan2(-fx, fy));
   Vec3 a{}, b{};
   if (line_in_field(world, nx, ny, rho, &a, &b)) e.in_image = image_segment(rig, a, b, &e.segment);
+  if (e.in_image) e.visible_px = visible_length(world, rig, e.segment);
   return e;
 }
 
@@ -459,6 +485,7 @@ Json Truth::to_json() const {
                     .set("zeta_deg", Json::number(e.zeta_deg));
       ej.set("segment_px", e.in_image ? number_array({e.segment[0], e.segment[1], e.segment[2], e.segment[3]})
                                       : Json());
+      ej.set("visible_px", Json::number(e.visible_px));
       edges.push(std::move(ej));
     }
     lines_json.push(Json::object()

@@ -46,7 +46,17 @@ struct TruthEdge {
   double lambda_mm, zeta_deg;
   bool in_image;
   std::array<double, 4> segment;  // x0, y0, x1, y1 in pixels, clipped to the image
+  // The image length (px) of the parts of `segment` the lens really sees:
+  // where the ray to the edge's floor point is not stopped by anything in
+  // front of it (a robot, the ball). 0 when not in the image.
+  double visible_px;
 };
+
+// How visible_px is measured: the segment is cut into pieces of at most this
+// many pixels; a piece counts when the ray through its midpoint first hits
+// something within kVisibleToleranceMm of the floor point it aims at.
+constexpr double kVisibleStepPx = 0.25;
+constexpr double kVisibleToleranceMm = 1.0;
 
 struct TruthLine {
   int j;  // 1..11, the thesis's numbering

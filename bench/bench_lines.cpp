@@ -1,0 +1,170 @@
+// Google Benchmark: the wall/line step (thesis sec. 2.3) on corpus frames
+// (build/corpus.pack: make build/corpus.pack), the core against the double
+// reference and, on the host, against OpenCV's cv::HoughLinesPointSet on the
+// same edge points at the same resolution. Every benchmark runs over the same
+// frames per iteration (every 10th corpus frame: 271) and reports the time per
+// frame ("per_frame") and votes (90 a point) per second. Target cycles come
+// from `make cycles`.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "frame_pack.hpp"
+#include "reference/lines.hpp"
+#include "turf/lines.hpp"
+
+#if defined(TURF_BENCH_OPENCV)
+#include <opencv2/imgproc.hpp>
+#endif
+
+namespace {
+
+using namespace turf;
+
+constexpr const char* kPackPath = "build/corpus.pack";
+constexpr std::uint32_t kFrameStride = 10;  // the frames of the core's cycle counts (make cycles)
+
+struct CorpusFrame {
+  Frame frame;
+  CameraModel model;
+  CameraTransform transform;
+  EdgePoints points;  // the core's, with the default rules
+};
+
+// The frames and their edge points in every form, made once.
+struct Corpus {
+  bool ok = false;
+  std::vector<std::unique_ptr<CorpusFrame>> frames;
+  std::vector<std::vector<ref::EdgePointD>> ref_points;  // the core's points, exactly
+#if defined(TURF_BENCH_OPENCV)
+  std::vector<std::vector<cv::Point2f>> cv_points[kPolarities];  // x/256, y/256 pixels, per polarity
+#endif
+  long points = 0;
+};
+
+const Corpus& corpus() {
+  static const Corpus c = [] {
+    Corpus out;
+    bench::FramePack pack;
+    if (!pack.open(kPackPath)) return out;
+    auto f = std::make_unique<bench::PackedFrame>();
+    auto scratch = std::make_unique<EdgeWorkspace>();
+    for (std::uint32_t i = 0; i < pack.count(); i += kFrameStride) {
+      auto cf = std::make_unique<CorpusFrame>();
+      if (!pack.read(i, f.get()) || make_camera_model(kErs1100Camera, f->kind, &cf->model) != Status::ok ||
+          camera_transform(kErs1100, f->head(), f->legs, &cf->transform) != Status::ok ||
+          extract_edge_points(f->frame, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok) {
+        std::fprintf(stderr, "%s: frame %u unusable\n", kPackPath, i);
+        return out;
+      }
+      cf->frame = f->frame;
+      out.points += cf->points.count;
+      out.ref_points.push_back(ref::from_core(cf->points));
+#if defined(TURF_BENCH_OPENCV)
+      for (auto& v : out.cv_points) v.emplace_back();
+      for (int k = 0; k < cf->points.count; ++k) {
+        const EdgePoint& e = cf->points.points[k];
+        out.cv_points[static_cast<int>(e.polarity)].back().emplace_back(static_cast<float>(e.x) / 256.0f,
+                                                                        static_cast<float>(e.y) / 256.0f);
+      }
+#endif
+      out.frames.push_back(std::move(cf));
+    }
+    out.ok = !out.frames.empty();
+    return out;
+  }();
+  return c;
+}
+
+// Per iteration: every frame once. Counters: time per frame, votes (90 a point) per second.
+bool start(benchmark::State& state, const Corpus& c) {
+  if (!c.ok) {
+    state.SkipWithError("no corpus frames (make build/corpus.pack)");
+    return false;
+  }
+  return true;
+}
+void finish(benchmark::State& state, const Corpus& c) {
+  const double frames = static_cast<double>(c.frames.size());
+  state.counters["per_frame"] = benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate |
+                                                               benchmark::Counter::kInvert);
+  state.counters["votes"] = benchmark::Counter(static_cast<double>(c.points) * kHoughAngles,
+                                               benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["frames"] = frames;
+}
+
+void BM_lines_hough_transform(benchmark::State& state) {
+  const Corpus& c = corpus();
+  if (!start(state, c)) return;
+  auto workspace = std::make_unique<HoughWorkspace>();
+  HoughPeak peaks[kPolarities];
+  for (auto _ : state) {
+    for (const auto& f : c.frames) {
+      benchmark::DoNotOptimize(hough_transform(f->points, workspace.get(), peaks));
+      benchmark::DoNotOptimize(peaks);
+    }
+  }
+  finish(state, c);
+}
+BENCHMARK(BM_lines_hough_transform);
+
+void BM_lines_extract_lines(benchmark::State& state) {
+  const Corpus& c = corpus();
+  if (!start(state, c)) return;
+  auto workspace = std::make_unique<LineWorkspace>();
+  auto result = std::make_unique<LineResult>();
+  for (auto _ : state) {
+    for (const auto& f : c.frames) {
+      benchmark::DoNotOptimize(
+          extract_lines(f->frame, f->transform, f->model, kDefaultLineParams, workspace.get(), result.get()));
+      benchmark::DoNotOptimize(result->count);
+    }
+  }
+  finish(state, c);
+}
+BENCHMARK(BM_lines_extract_lines);
+
+void ref_hough(benchmark::State& state, ref::Flavour flavour) {
+  const Corpus& c = corpus();
+  if (!start(state, c)) return;
+  for (auto _ : state) {
+    for (const auto& points : c.ref_points) {
+      const ref::Hough h = ref::hough(points, flavour);
+      benchmark::DoNotOptimize(h.peaks[0].votes + h.peaks[1].votes);
+    }
+  }
+  finish(state, c);
+}
+// The q14 table, as the thesis's 0.3 s version and the core.
+void BM_lines_ref_hough_table(benchmark::State& state) { ref_hough(state, ref::Flavour::reference); }
+BENCHMARK(BM_lines_ref_hough_table);
+// libm cos and sin for every vote, as the thesis's 1.0 s version.
+void BM_lines_ref_hough_libm(benchmark::State& state) { ref_hough(state, ref::Flavour::ideal); }
+BENCHMARK(BM_lines_ref_hough_libm);
+
+#if defined(TURF_BENCH_OPENCV)
+// The same points, one call per polarity (lines_max 1: the peak), theta_m =
+// 2m deg for m = 0..89 (max_theta pi is excluded), rho in whole pixels over
+// [kHoughRhoMin, kHoughRhoMax], threshold 1.
+void BM_lines_opencv_hough(benchmark::State& state) {
+  const Corpus& c = corpus();
+  if (!start(state, c)) return;
+  constexpr double kPi = 3.14159265358979323846;
+  std::vector<cv::Vec3d> lines;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < c.frames.size(); ++i) {
+      for (const auto& polarity : c.cv_points) {
+        if (polarity[i].empty()) continue;  // OpenCV rejects an empty point set; ours just finds no peak
+        cv::HoughLinesPointSet(polarity[i], lines, 1, 1, kHoughRhoMin, kHoughRhoMax, 1.0, 0.0, kPi, 2.0 * kPi / 180.0);
+        benchmark::DoNotOptimize(lines.data());
+      }
+    }
+  }
+  finish(state, c);
+}
+BENCHMARK(BM_lines_opencv_hough);
+#endif
+
+}  // namespace
