@@ -51,11 +51,13 @@ const Corpus& corpus() {
     if (!pack.open(kPackPath)) return out;
     auto f = std::make_unique<bench::PackedFrame>();
     auto scratch = std::make_unique<EdgeWorkspace>();
+    auto field = std::make_unique<FieldMask>();
     for (std::uint32_t i = 0; i < pack.count(); i += kFrameStride) {
       auto cf = std::make_unique<CorpusFrame>();
       if (!pack.read(i, f.get()) || make_camera_model(kErs1100Camera, f->kind, &cf->model) != Status::ok ||
           camera_transform(kErs1100, f->head(), f->legs, &cf->transform) != Status::ok ||
-          extract_edge_points(f->frame, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok) {
+          make_field_mask(f->frame, field.get()) != Status::ok ||
+          extract_edge_points(f->frame, *field, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok) {
         std::fprintf(stderr, "%s: frame %u unusable\n", kPackPath, i);
         return out;
       }

@@ -47,7 +47,21 @@ std::unique_ptr<Frame> vertical_edge(double edge) {
   return f;
 }
 
+// The pinhole camera with the head at (tilt, 0, 0) on the given legs.
+struct Camera {
+  CameraModel model;
+  CameraTransform transform;
+};
+Camera camera(int tilt_deg, const LegHeights& legs) {
+  Camera c{};
+  EXPECT_EQ(make_camera_model(kErs1100Camera, CameraKind::pinhole, &c.model), Status::ok);
+  EXPECT_EQ(camera_transform(kErs1100, HeadAngles{angle_from_deg(tilt_deg), Angle{0}, Angle{0}}, legs, &c.transform),
+            Status::ok);
+  return c;
+}
+
 struct Run {
+  FieldMask field;
   EdgeWorkspace scratch;
   EdgePoints points;
   HoughWorkspace hough;
@@ -56,7 +70,8 @@ struct Run {
 
 std::unique_ptr<Run> run(const Frame& f, const LineParams& params = kDefaultLineParams) {
   auto r = std::make_unique<Run>();
-  EXPECT_EQ(extract_edge_points(f, params, &r->scratch, &r->points), Status::ok);
+  EXPECT_EQ(make_field_mask(f, &r->field), Status::ok);
+  EXPECT_EQ(extract_edge_points(f, r->field, params, &r->scratch, &r->points), Status::ok);
   EXPECT_EQ(hough_transform(r->points, &r->hough, r->peaks), Status::ok);
   return r;
 }
@@ -120,9 +135,7 @@ TEST(Lines, PeakSegmentAndWallOfAVerticalEdge) {
   EXPECT_EQ(seg.y0, 0);
   EXPECT_EQ(seg.y1, 59 * 256);
   EXPECT_EQ(seg.bright, 1);  // toward +(cos 0, sin 0) = +x
-  FieldCensus census;
-  ASSERT_EQ(count_field_pixels(*f, &census), Status::ok);
-  ASSERT_EQ(classify_segment(census, kDefaultLineParams, &seg), Status::ok);
+  ASSERT_EQ(classify_segment(r->field, kDefaultLineParams, &seg), Status::ok);
   // Columns 0..40 are dark green; rho = 40 puts column 40's pixel centres on
   // the line itself, where they count for neither side.
   EXPECT_EQ(seg.field_pixels[0], 40 * kImageHeight);
@@ -167,14 +180,12 @@ TEST(Lines, AHorizontalLineSplitsByTheGradientRuleNotByTheThesisRule) {
 TEST(Lines, TheLineIsALineByTheThirtyAndThousandRule) {
   const auto f = horizontal_line();
   const auto r = run(*f);
-  FieldCensus census;
-  ASSERT_EQ(count_field_pixels(*f, &census), Status::ok);
   for (int p = 0; p < kPolarities; ++p) {
     LineSegment seg{};
     ASSERT_EQ(segment_from_peak(r->points, static_cast<Polarity>(p), r->peaks[p], kDefaultLineParams, &seg),
               Status::ok);
     EXPECT_EQ(seg.reliability, kImageWidth);
-    ASSERT_EQ(classify_segment(census, kDefaultLineParams, &seg), Status::ok);
+    ASSERT_EQ(classify_segment(r->field, kDefaultLineParams, &seg), Status::ok);
     // 30 rows of 88 above, 28 below (rows on the line count for neither).
     EXPECT_GE(seg.field_pixels[0], 1000);
     EXPECT_GE(seg.field_pixels[1], 1000);
@@ -189,11 +200,9 @@ TEST(Lines, ObservationOfALineStraightAheadOfALevelCamera) {
   // 3.1's turn1 has h1 = h2): the image row y meets the field straight
   // ahead (x_r = 0 at x = 43.5), so a horizontal edge is a line across the
   // robot's path: zeta = 0 and lambda = the ground distance of that row.
-  CameraModel model{};
-  CameraTransform t{};
-  ASSERT_EQ(make_camera_model(kErs1100Camera, CameraKind::pinhole, &model), Status::ok);
-  const LegHeights legs{80 * kMmOne, 80 * kMmOne, 113 * kMmOne};
-  ASSERT_EQ(camera_transform(kErs1100, HeadAngles{angle_from_deg(-20), Angle{0}, Angle{0}}, legs, &t), Status::ok);
+  const Camera cam = camera(-20, LegHeights{80 * kMmOne, 80 * kMmOne, 113 * kMmOne});
+  const CameraModel& model = cam.model;
+  const CameraTransform& t = cam.transform;
   LineSegment seg{};
   seg.polarity = Polarity::left;
   seg.m = 45;
@@ -217,12 +226,10 @@ TEST(Lines, ObservationOfALineStraightAheadOfALevelCamera) {
 }
 
 TEST(Lines, ASegmentCrossingTheHorizonIsClippedOrUnusable) {
-  CameraModel model{};
-  CameraTransform t{};
-  ASSERT_EQ(make_camera_model(kErs1100Camera, CameraKind::pinhole, &model), Status::ok);
-  const LegHeights legs{80 * kMmOne, 80 * kMmOne, 80 * kMmOne};
   // Level body, level camera: the rows above the centre never meet the field.
-  ASSERT_EQ(camera_transform(kErs1100, HeadAngles{Angle{0}, Angle{0}, Angle{0}}, legs, &t), Status::ok);
+  const Camera cam = camera(0, LegHeights{80 * kMmOne, 80 * kMmOne, 80 * kMmOne});
+  const CameraModel& model = cam.model;
+  const CameraTransform& t = cam.transform;
   LineSegment seg{};
   seg.m = 0;
   seg.bright = 1;
@@ -252,12 +259,9 @@ TEST(Lines, ASegmentCrossingTheHorizonIsClippedOrUnusable) {
 }
 
 TEST(Lines, FramesWithoutEdgesGiveEmptyResults) {
-  CameraModel model{};
-  CameraTransform t{};
-  ASSERT_EQ(make_camera_model(kErs1100Camera, CameraKind::pinhole, &model), Status::ok);
-  ASSERT_EQ(camera_transform(kErs1100, HeadAngles{angle_from_deg(-20), Angle{0}, Angle{0}},
-                             kThesisPostures[1].legs, &t),
-            Status::ok);
+  const Camera cam = camera(-20, kThesisPostures[1].legs);
+  const CameraModel& model = cam.model;
+  const CameraTransform& t = cam.transform;
   auto w = std::make_unique<LineWorkspace>();
   const auto all = [&](std::uint8_t lum, std::uint8_t c) {
     auto f = carpet();
@@ -302,12 +306,9 @@ TEST(Lines, EveryPixelAnEdgeFillsThePointsAndCountsTheRest) {
       if (x % 4 >= 2) paint(f.get(), x, y, kWhiteY, false);
     }
   }
-  CameraModel model{};
-  CameraTransform t{};
-  ASSERT_EQ(make_camera_model(kErs1100Camera, CameraKind::pinhole, &model), Status::ok);
-  ASSERT_EQ(camera_transform(kErs1100, HeadAngles{angle_from_deg(-20), Angle{0}, Angle{0}},
-                             kThesisPostures[1].legs, &t),
-            Status::ok);
+  const Camera cam = camera(-20, kThesisPostures[1].legs);
+  const CameraModel& model = cam.model;
+  const CameraTransform& t = cam.transform;
   auto w = std::make_unique<LineWorkspace>();
   LineResult r{};
   ASSERT_EQ(extract_lines(*f, t, model, kDefaultLineParams, w.get(), &r), Status::ok);
@@ -333,16 +334,18 @@ TEST(Lines, BadArgumentsAreRejectedAndChangeNothing) {
   bad[5].wall_field_pixels = -1;
   for (const LineParams& p : bad) {
     EXPECT_EQ(check_line_params(p), Status::invalid_argument);
-    EXPECT_EQ(extract_edge_points(*f, p, &w->edge_scratch, &points), Status::invalid_argument);
+    EXPECT_EQ(extract_edge_points(*f, w->field, p, &w->edge_scratch, &points), Status::invalid_argument);
     EXPECT_EQ(points.count, -7);
   }
   EXPECT_EQ(check_line_params(kDefaultLineParams), Status::ok);
   EXPECT_EQ(check_line_params(kThesisLineParams), Status::ok);
-  EXPECT_EQ(extract_edge_points(*f, kDefaultLineParams, nullptr, &points), Status::invalid_argument);
-  EXPECT_EQ(extract_edge_points(*f, kDefaultLineParams, &w->edge_scratch, nullptr), Status::invalid_argument);
+  EXPECT_EQ(make_field_mask(*f, nullptr), Status::invalid_argument);
+  ASSERT_EQ(make_field_mask(*f, &w->field), Status::ok);
+  EXPECT_EQ(extract_edge_points(*f, w->field, kDefaultLineParams, nullptr, &points), Status::invalid_argument);
+  EXPECT_EQ(extract_edge_points(*f, w->field, kDefaultLineParams, &w->edge_scratch, nullptr), Status::invalid_argument);
 
   // The Hough takes only points as extract_edge_points makes them.
-  ASSERT_EQ(extract_edge_points(*f, kDefaultLineParams, &w->edge_scratch, &points), Status::ok);
+  ASSERT_EQ(extract_edge_points(*f, w->field, kDefaultLineParams, &w->edge_scratch, &points), Status::ok);
   HoughPeak peaks[kPolarities] = {{-1, -1, -1}, {-1, -1, -1}};
   EXPECT_EQ(hough_transform(points, nullptr, peaks), Status::invalid_argument);
   EXPECT_EQ(hough_transform(points, &w->hough, nullptr), Status::invalid_argument);
@@ -379,19 +382,13 @@ TEST(Lines, BadArgumentsAreRejectedAndChangeNothing) {
   EXPECT_EQ(segment_from_peak(points, Polarity::right, HoughPeak{60, 0, 40}, strict, &seg), Status::no_segment);
   EXPECT_EQ(seg.reliability, -3);
 
-  FieldCensus census;
-  EXPECT_EQ(count_field_pixels(*f, nullptr), Status::invalid_argument);
-  ASSERT_EQ(count_field_pixels(*f, &census), Status::ok);
   seg.m = 90;
-  EXPECT_EQ(classify_segment(census, kDefaultLineParams, &seg), Status::invalid_argument);
-  EXPECT_EQ(classify_segment(census, kDefaultLineParams, nullptr), Status::invalid_argument);
+  EXPECT_EQ(classify_segment(w->field, kDefaultLineParams, &seg), Status::invalid_argument);
+  EXPECT_EQ(classify_segment(w->field, kDefaultLineParams, nullptr), Status::invalid_argument);
 
-  CameraModel model{};
-  CameraTransform t{};
-  ASSERT_EQ(make_camera_model(kErs1100Camera, CameraKind::pinhole, &model), Status::ok);
-  ASSERT_EQ(camera_transform(kErs1100, HeadAngles{angle_from_deg(-20), Angle{0}, Angle{0}},
-                             kThesisPostures[1].legs, &t),
-            Status::ok);
+  const Camera cam = camera(-20, kThesisPostures[1].legs);
+  const CameraModel& model = cam.model;
+  const CameraTransform& t = cam.transform;
   seg.m = 0;
   seg.bright = 1;
   seg.x0 = seg.x1 = 40 * 256;

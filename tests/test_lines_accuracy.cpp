@@ -61,6 +61,7 @@ TEST(LinesAccuracy, SubPixelPointsLieOnTheTrueEdges) {
   std::string error;
   ASSERT_TRUE(testing::corpus_names(kCleanCorpus, &names, &error)) << error;
   auto file = std::make_unique<testing::CorpusFile>();
+  auto field = std::make_unique<FieldMask>();
   auto scratch = std::make_unique<EdgeWorkspace>();
   auto points = std::make_unique<EdgePoints>();
   Stats ours, centre, thesis;
@@ -70,7 +71,8 @@ TEST(LinesAccuracy, SubPixelPointsLieOnTheTrueEdges) {
     if (file->scenario == "random" || file->scenario == "robot_ahead") continue;  // the line scenes
     const std::vector<Edge> edges = truth_edges(file->side);
     for (const LineParams* params : {&kDefaultLineParams, &kThesisLineParams}) {
-      ASSERT_EQ(extract_edge_points(file->frame, *params, scratch.get(), points.get()), Status::ok);
+      ASSERT_EQ(make_field_mask(file->frame, field.get()), Status::ok);
+      ASSERT_EQ(extract_edge_points(file->frame, *field, *params, scratch.get(), points.get()), Status::ok);
       for (int k = 0; k < points->count; ++k) {
         const EdgePoint& e = points->points[k];
         const double x = e.x / 256.0, y = e.y / 256.0;

@@ -43,9 +43,11 @@ struct Tally {
 // One frame through every stage of both, with `params`.
 void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace* hough, Tally* tally) {
   const std::string& at = f.name;
+  FieldMask field;
+  ASSERT_EQ(make_field_mask(f.frame, &field), Status::ok);
   EdgeWorkspace scratch;
   auto points = std::make_unique<EdgePoints>();
-  ASSERT_EQ(extract_edge_points(f.frame, params, &scratch, points.get()), Status::ok);
+  ASSERT_EQ(extract_edge_points(f.frame, field, params, &scratch, points.get()), Status::ok);
   // Edge pixels, polarity, axis, sub-pixel positions on the grid.
   const std::vector<ref::EdgePointD> ref_points = ref::edge_points(f.frame, params, ref::Flavour::reference);
   ASSERT_EQ(static_cast<long>(ref_points.size()), points->count + points->dropped) << at;
@@ -78,8 +80,6 @@ void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace
   tally->cells += 2L * kHoughAngles * kHoughRhoCells;
 
   // Segments, kind and observation, each from the core's previous stage.
-  FieldCensus census;
-  ASSERT_EQ(count_field_pixels(f.frame, &census), Status::ok);
   CameraModel model{};
   CameraTransform transform{};
   ref::Transform ref_transform{};
@@ -98,7 +98,7 @@ void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace
     ASSERT_TRUE(seg.reliability == ref_seg.reliability && seg.first == ref_seg.first && seg.last == ref_seg.last &&
                 seg.bright == ref_seg.bright && seg.x0 == ref_seg.x0 * 256 && seg.y1 == ref_seg.y1 * 256)
         << at << " segment " << p;
-    ASSERT_EQ(classify_segment(census, params, &seg), Status::ok);
+    ASSERT_EQ(classify_segment(field, params, &seg), Status::ok);
     ref::SegmentD ref_kind = to_reference(seg);
     ref::classify(f.frame, params, ref::Flavour::reference, &ref_kind);
     ASSERT_TRUE(seg.kind == ref_kind.kind && seg.field_pixels[0] == ref_kind.field_pixels[0] &&

@@ -1,16 +1,18 @@
 // turf: walls and painted lines from one frame (thesis sec. 2.3) and their
 // observation (lambda, zeta) in the robot frame (sec. 4.3.1).
 //
-//   frame --extract_edge_points--> EdgePoints --hough_transform--> two peaks
+//   frame --make_field_mask--> FieldMask (the dark-green plane as bits)
+//   frame + mask --extract_edge_points--> EdgePoints --hough_transform--> two peaks
 //         --segment_from_peak--> LineSegment (endpoints, reliability)
-//         --classify_segment (with count_field_pixels)--> wall / line / unknown
+//         --classify_segment (with the mask)--> wall / line / unknown
 //         --observe_segment (camera geometry)--> LineObservation (lambda, zeta)
 //
 // extract_lines runs them all. Every stage is a function over the plain
 // fixed-size structs below; where a stage needs scratch space it takes a
-// workspace the caller owns (place it in static storage: HoughWorkspace is
-// 54 KB). No stage allocates, keeps state or touches anything but its
-// arguments. Definitions, rules and the reasons for them: docs/lines.md.
+// workspace the caller owns (place it in static storage: LineWorkspace is
+// 63 KB on the target). No stage allocates, keeps state or touches anything
+// but its arguments. Definitions, rules and the reasons for them:
+// docs/lines.md.
 #ifndef TURF_LINES_HPP
 #define TURF_LINES_HPP
 
@@ -80,6 +82,20 @@ constexpr LineParams kThesisLineParams{
 // gives (or an enum holds no named value). Every stage below checks it.
 Status check_line_params(const LineParams& params) noexcept;
 
+// ------------------------------------------------------------------ field mask
+
+// The C-image's dark-green plane (the carpet, thesis sec. 2.3.1) as bits:
+// bit x % 32 of bits[y][x / 32] is pixel (x, y); the bits past x = 87 are 0.
+// before[y][w] counts the dark-green pixels of row y in the words before w
+// (before[y][3]: the whole row), for the wall/line rule (sec. 2.3.5).
+constexpr int kFieldMaskWords = (kImageWidth + 31) / 32;
+struct FieldMask {
+  std::uint32_t bits[kImageHeight][kFieldMaskWords];
+  std::uint8_t before[kImageHeight][kFieldMaskWords + 1];
+};
+// Statuses: invalid_argument (a null pointer).
+Status make_field_mask(const Frame& frame, FieldMask* out) noexcept;
+
 // ------------------------------------------------------------------ edge points
 
 // Edge points lie on a 1/16-pixel grid (held in subpx_q8, so every
@@ -126,9 +142,10 @@ struct EdgeWorkspace {
 
 // Thesis sec. 2.3.1-2.3.3 (1): the points where the edge of the dark-green
 // region crosses a pixel row or column, with their polarity (docs/lines.md).
+// `field` is the frame's make_field_mask.
 // Statuses: invalid_argument (a null pointer, bad parameters).
-Status extract_edge_points(const Frame& frame, const LineParams& params, EdgeWorkspace* workspace,
-                           EdgePoints* out) noexcept;
+Status extract_edge_points(const Frame& frame, const FieldMask& field, const LineParams& params,
+                           EdgeWorkspace* workspace, EdgePoints* out) noexcept;
 
 // ------------------------------------------------------------------ Hough transform
 
@@ -153,27 +170,30 @@ struct HoughPeak {
   std::int32_t rho;  // whole pixels
 };
 
-// Rows voted in one pass (docs/lines.md, "Voting order").
-constexpr int kHoughRowsPerPass = 5;
-static_assert(kHoughAngles % kHoughRowsPerPass == 0, "whole passes");
+// Angles are voted in pairs (m, 90 - m): cos(180 - theta) = -cos(theta),
+// sin(180 - theta) = sin(theta), and kHoughTrig is exactly so (tables.cpp
+// checks it), so the two share their column and row terms. A pass votes
+// kHoughPairsPerPass pairs (docs/lines.md, "Voting order").
+constexpr int kHoughPairsPerPass = 4;
+constexpr int kHoughOffsets = 17;  // sub-pixel offsets -8 .. 8 sixteenths
 
 // The two static accumulators (one per polarity) and the voting scratch.
 struct HoughWorkspace {
   HoughAccumulator acc[kPolarities];  // acc[int(Polarity)]
-  // Internal: per pass, 16 rho * 2^18 of the pixel columns, rows and the
-  // sub-pixel offsets for kHoughRowsPerPass angles, and per point pointers
-  // into them.
+  // Internal, per pass and pair of angles: 16 X c and 16 Y s (1/16 px times
+  // q14) of every pixel column and row; e c and e s of every sub-pixel offset
+  // for each of the two angles, with the rounding and the cell's place
+  // folded in; per point, pointers into the first pair's.
   struct Table {
     std::int32_t column[kImageWidth];
     std::int32_t row[kImageHeight];
-    std::int32_t offset_x[2 * 8 + 1];
-    std::int32_t offset_y[2 * 8 + 1];
+    std::int32_t offset[2][2][kHoughOffsets];  // [m, 90 - m][x, y][e + 8]
   };
-  Table tables[kHoughRowsPerPass];
+  Table tables[kHoughPairsPerPass];
   struct PointTerms {
     const std::int32_t* column;
     const std::int32_t* row;
-    const std::int32_t* offset;
+    const std::int32_t* offset;  // &offset[0][axis][e + 8]
   };
   PointTerms terms[kMaxEdgePoints];
   std::uint32_t seen[kPolarities][(kImageWidth * kImageHeight + 31) / 32];  // pixels with a point
@@ -211,18 +231,11 @@ struct LineSegment {
 Status segment_from_peak(const EdgePoints& points, Polarity polarity, const HoughPeak& peak,
                          const LineParams& params, LineSegment* out) noexcept;
 
-// Dark-green pixels per row left of each column: before[y][k] counts row y's
-// pixels x < k (thesis sec. 2.3.5 needs the counts on each side of a line).
-struct FieldCensus {
-  std::uint8_t before[kImageHeight][kImageWidth + 1];
-};
-Status count_field_pixels(const Frame& frame, FieldCensus* out) noexcept;
-
 // Thesis sec. 2.3.5: wall / line / unknown by the dark-green pixels on each
 // side of the segment's line (pixel centres exactly on it count for
 // neither). Sets segment->field_pixels and segment->kind.
 // Statuses: invalid_argument (null pointer, bad parameters or segment).
-Status classify_segment(const FieldCensus& census, const LineParams& params, LineSegment* segment) noexcept;
+Status classify_segment(const FieldMask& field, const LineParams& params, LineSegment* segment) noexcept;
 
 // ------------------------------------------------------------------ observation
 
@@ -264,10 +277,10 @@ struct LineResult {
 };
 
 struct LineWorkspace {
+  FieldMask field;
   EdgeWorkspace edge_scratch;
   EdgePoints points;
   HoughWorkspace hough;
-  FieldCensus census;
 };
 
 // The whole wall/line step of one frame: every stage above in order.

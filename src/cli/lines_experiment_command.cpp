@@ -495,6 +495,18 @@ Json summary_json(const Summary& s) {
 
 std::string percent(int a, int b) { return b == 0 ? "-" : fmt(100.0 * a / b, 0) + "%"; }
 
+// How often field_toward_robot was right for the penalty line's segments.
+std::string field_side_summary(const Summary& s) {
+  return "field_toward_robot of the j 9 segments: right for " + std::to_string(s.edge_toward_right[0]) + " of " +
+         std::to_string(s.edge_matched[0]) + " near edges and " + std::to_string(s.edge_toward_right[1]) + " of " +
+         std::to_string(s.edge_matched[1]) + " far edges (" +
+         percent(s.edge_toward_right[0] + s.edge_toward_right[1], s.matched_j) + "; " +
+         percent(s.lambda_edge_toward_right[0] + s.lambda_edge_toward_right[1], s.matched_j) +
+         " against the edge nearest in (lambda, zeta) alone); of all matched segments " +
+         std::to_string(s.toward_right) + "/" + std::to_string(s.toward_checked) + " (" +
+         percent(s.toward_right, s.toward_checked) + ").";
+}
+
 double thesis_sigma_lambda(double l) { return 0.0002 * l * l - 0.0869 * l + 19.695; }  // (4.3.12)
 double thesis_sigma_zeta(double l) { return 0.0000007 * l * l + 0.0007 * l + 3.3993; }  // (4.3.13)
 
@@ -660,14 +672,7 @@ int lines_experiment_command(int argc, char** argv) {
     md += "**" + title + "**: " + std::to_string(s.views) + " views, j 9 in view in " + std::to_string(s.in_view) +
           ", seen in " + std::to_string(s.seen) + " (" + std::to_string(s.matched_j) + " segments; " +
           std::to_string(s.matched_other) + " matched to other lines, " + std::to_string(s.unmatched) +
-          " unmatched). field_toward_robot of the j 9 segments: right for " + std::to_string(s.edge_toward_right[0]) +
-          " of " + std::to_string(s.edge_matched[0]) + " near edges and " + std::to_string(s.edge_toward_right[1]) +
-          " of " + std::to_string(s.edge_matched[1]) + " far edges (" +
-          percent(s.edge_toward_right[0] + s.edge_toward_right[1], s.matched_j) + "; " +
-          percent(s.lambda_edge_toward_right[0] + s.lambda_edge_toward_right[1], s.matched_j) +
-          " against the edge nearest in (lambda, zeta) alone); of all matched segments " +
-          std::to_string(s.toward_right) + "/" + std::to_string(s.toward_checked) + " (" +
-          percent(s.toward_right, s.toward_checked) + ").\n\n";
+          " unmatched). " + field_side_summary(s) + "\n\n";
     md += "| quantity | thesis | ours: mean | ours: sd | goal |\n|---|---|---|---|---|\n";
     md += "| lambda, line centre estimate [mm] (truth 400) | 366 / sd 14.0 | " + fmt(s.lambda.mean(), 1) + " | " +
           fmt(s.lambda.sd(), 1) + " | sd <= 14: " + goal(sd_ok) + " |\n";
@@ -779,14 +784,7 @@ int lines_experiment_command(int argc, char** argv) {
     }
     out.set("by_d", std::move(rows));
     out.set("goals", Json::object().set("seen_in_45_of_54_at_every_d", Json::boolean(every_d)));
-    md += "\nAll d: field_toward_robot of the j 9 segments right for " + std::to_string(all.edge_toward_right[0]) +
-          " of " + std::to_string(all.edge_matched[0]) + " near edges and " + std::to_string(all.edge_toward_right[1]) +
-          " of " + std::to_string(all.edge_matched[1]) + " far edges (" +
-          percent(all.edge_toward_right[0] + all.edge_toward_right[1], all.matched_j) + "; " +
-          percent(all.lambda_edge_toward_right[0] + all.lambda_edge_toward_right[1], all.matched_j) +
-          " against the edge nearest in (lambda, zeta) alone); of all matched segments " +
-          std::to_string(all.toward_right) + "/" + std::to_string(all.toward_checked) + " (" +
-          percent(all.toward_right, all.toward_checked) + ").\n";
+    md += "\nAll d: " + field_side_summary(all) + "\n";
   }
   if (!csv.empty() && !write_file(csv, csv_text, &why)) return fail("cannot_write", why);
   if (markdown) {

@@ -2,6 +2,7 @@
 // side of the edge.
 #include <cstdint>
 
+#include "bits.hpp"
 #include "turf/lines.hpp"
 
 namespace turf {
@@ -18,9 +19,15 @@ constexpr std::int32_t clamp_column(std::int32_t k) noexcept {
   return k < 0 ? 0 : k > kImageWidth ? kImageWidth : k;
 }
 
+// Dark-green pixels of row y left of column k, 0 <= k <= 88.
+std::int32_t field_before(const FieldMask& field, int y, std::int32_t k) noexcept {
+  const int w = k >> 5;
+  return field.before[y][w] + (w < kFieldMaskWords ? bits::popcount32(field.bits[y][w] & bits::low_bits(k & 31)) : 0);
+}
+
 }  // namespace
 
-Status classify_segment(const FieldCensus& census, const LineParams& params, LineSegment* segment) noexcept {
+Status classify_segment(const FieldMask& field, const LineParams& params, LineSegment* segment) noexcept {
   if (segment == nullptr || check_line_params(params) != Status::ok || segment->m < 0 ||
       segment->m >= kHoughAngles || segment->rho < kHoughRhoMin || segment->rho > kHoughRhoMax) {
     return Status::invalid_argument;
@@ -31,17 +38,17 @@ Status classify_segment(const FieldCensus& census, const LineParams& params, Lin
   const std::int32_t c = kHoughTrig.cos[segment->m], s = kHoughTrig.sin[segment->m];
   std::int32_t minus = 0, plus = 0;
   for (int y = 0; y < kImageHeight; ++y) {
-    const std::uint8_t* before = census.before[y];
+    const std::int32_t row = field.before[y][kFieldMaskWords];
     const std::int32_t w = segment->rho * (1 << kQ14Shift) - y * s;
     if (c == 0) {  // horizontal: the sign of Y s - rho 2^14 = -w decides the whole row
-      if (w < 0) plus += before[kImageWidth];
-      if (w > 0) minus += before[kImageWidth];
+      if (w < 0) plus += row;
+      if (w > 0) minus += row;
       continue;
     }
-    const std::int32_t lo = floor_div(w, c);                  // floor(w / c)
-    const std::int32_t hi = lo + (lo * c == w ? 0 : 1);        // ceil(w / c)
-    const std::int32_t below = before[clamp_column(hi)];                          // X < w / c
-    const std::int32_t above = before[kImageWidth] - before[clamp_column(lo + 1)];  // X > w / c
+    const std::int32_t lo = floor_div(w, c);            // floor(w / c)
+    const std::int32_t hi = lo + (lo * c == w ? 0 : 1);  // ceil(w / c)
+    const std::int32_t below = field_before(field, y, clamp_column(hi));              // X < w / c
+    const std::int32_t above = row - field_before(field, y, clamp_column(lo + 1));  // X > w / c
     if (c > 0) {
       minus += below;
       plus += above;

@@ -12,12 +12,12 @@ Status extract_lines(const Frame& frame, const CameraTransform& transform, const
     return Status::invalid_argument;
   }
   LineWorkspace& w = *workspace;
-  Status s = extract_edge_points(frame, params, &w.edge_scratch, &w.points);
+  Status s = make_field_mask(frame, &w.field);
+  if (s != Status::ok) return s;
+  s = extract_edge_points(frame, w.field, params, &w.edge_scratch, &w.points);
   if (s != Status::ok) return s;
   HoughPeak peaks[kPolarities];
   s = hough_transform(w.points, &w.hough, peaks);
-  if (s != Status::ok) return s;
-  s = count_field_pixels(frame, &w.census);
   if (s != Status::ok) return s;
   std::int32_t count = 0;
   for (int p = 0; p < kPolarities; ++p) {
@@ -26,7 +26,7 @@ Status extract_lines(const Frame& frame, const CameraTransform& transform, const
     s = segment_from_peak(w.points, static_cast<Polarity>(p), peaks[p], params, &seg);
     if (s == Status::no_segment) continue;
     if (s != Status::ok) return s;
-    s = classify_segment(w.census, params, &seg);
+    s = classify_segment(w.field, params, &seg);
     if (s != Status::ok) return s;
     s = observe_segment(seg, transform, camera, params, &out->observations[count]);
     if (s == Status::invalid_argument) return s;  // anything else is the observation's own status

@@ -52,6 +52,18 @@ constexpr bool rho_bounds_are(int lo, int hi) {
 }
 static_assert(rho_bounds_are(kHoughRhoMin, kHoughRhoMax), "kHoughRhoMin/Max are the exact bounds");
 
+// cos(180 - theta) = -cos(theta) and sin(180 - theta) = sin(theta) hold
+// exactly in the table: the Hough votes the angles m and 90 - m together.
+constexpr bool mirror_symmetric() {
+  for (int m = 1; m < kHoughAngles / 2; ++m) {
+    if (kHoughTrig.cos[kHoughAngles - m] != -kHoughTrig.cos[m] || kHoughTrig.sin[kHoughAngles - m] != kHoughTrig.sin[m]) {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(mirror_symmetric(), "kHoughTrig is symmetric about 90 deg");
+
 }  // namespace
 
 // Table 3.1 (mm, +-0.5 mm): the resting postures of the thesis's gait.
