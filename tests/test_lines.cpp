@@ -319,6 +319,60 @@ TEST(Lines, EveryPixelAnEdgeFillsThePointsAndCountsTheRest) {
   EXPECT_LE(r.count, 2);
 }
 
+// Garbage frames (random luminance and C bytes, at several densities of dark
+// green), through the whole step with random head angles: every output in
+// its documented range, every status from the documented set.
+TEST(Lines, GarbageFramesGiveResultsInTheirRanges) {
+  std::uint32_t state = 12345;
+  const auto next = [&state]() {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
+  auto f = carpet();
+  auto w = std::make_unique<LineWorkspace>();
+  int segments = 0, usable = 0;
+  for (int frame = 0; frame < 60; ++frame) {
+    const std::uint32_t density = next() % 5;  // dark green in 0, 1/4, ... all of the pixels
+    for (int y = 0; y < kImageHeight; ++y) {
+      for (int x = 0; x < kImageWidth; ++x) {
+        f->y[y][x] = static_cast<std::uint8_t>(next());
+        const std::uint8_t c = static_cast<std::uint8_t>(next()) & static_cast<std::uint8_t>(~kCdtDarkGreen);
+        f->c[y][x] = static_cast<std::uint8_t>(c | (next() % 4 < density ? kCdtDarkGreen : 0));
+      }
+    }
+    const Camera cam = camera(-35 + static_cast<int>(next() % 50), kThesisPostures[next() % 5].legs);
+    const LineParams& params = frame % 2 ? kDefaultLineParams : kThesisLineParams;
+    LineResult r{};
+    ASSERT_EQ(extract_lines(*f, cam.transform, cam.model, params, w.get(), &r), Status::ok);
+    ASSERT_GE(r.edge_points, 0);
+    ASSERT_LE(r.edge_points, kMaxEdgePoints);
+    ASSERT_GE(r.edge_points_dropped, 0);
+    ASSERT_LE(r.count, kMaxLineSegments);
+    for (int k = 0; k < r.count; ++k) {
+      const LineSegment& s = r.segments[k];
+      EXPECT_TRUE(s.m >= 0 && s.m < kHoughAngles && s.rho >= kHoughRhoMin && s.rho <= kHoughRhoMax);
+      EXPECT_TRUE(s.votes >= 1 && s.votes <= kHoughMaxCellVotes && s.reliability >= 2 &&
+                  s.reliability <= r.edge_points);
+      EXPECT_TRUE(s.kind == LineKind::wall || s.kind == LineKind::line || s.kind == LineKind::unknown);
+      const LineObservation& o = r.observations[k];
+      const Status st = o.status;
+      EXPECT_TRUE(st == Status::ok || st == Status::behind_camera || st == Status::out_of_range ||
+                  st == Status::degenerate_segment)
+          << status_name(st);
+      ++segments;
+      if (st != Status::ok) continue;
+      ++usable;
+      EXPECT_GE(o.lambda, 0);
+      EXPECT_LE(o.lambda, params.max_range);  // the foot is no farther than the nearer endpoint
+      for (const GroundPoint& g : o.end) {
+        EXPECT_LE(std::hypot(g.x, g.y), params.max_range + 1.0);
+      }
+    }
+  }
+  std::printf("  60 garbage frames: %d segments, %d usable\n", segments, usable);
+  EXPECT_GT(segments, 0);
+}
+
 TEST(Lines, BadArgumentsAreRejectedAndChangeNothing) {
   const auto f = vertical_edge(40.3);
   auto w = std::make_unique<LineWorkspace>();

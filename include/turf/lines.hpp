@@ -153,8 +153,9 @@ Status extract_edge_points(const Frame& frame, const FieldMask& field, const Lin
 // 2m deg, rho rounded to whole pixels (ties toward +infinity) with kHoughTrig.
 // Every edge point lies in [-0.5, 87.5] x [-0.5, 59.5], so rho is in
 // [kHoughRhoMin, kHoughRhoMax] (tables.hpp). A cell counts at most one vote
-// per point and at most one point per pixel: kHoughMaxCellVotes (measured
-// over every cell by a test, docs/lines.md) fits the 8-bit counter.
+// per point and at most one point per pixel and polarity, so no cell can get
+// more than 198 votes (every cell's bound is computed by a test,
+// docs/lines.md): 8-bit counters, kHoughMaxCellVotes their limit.
 using HoughCount = std::uint8_t;
 constexpr int kHoughMaxCellVotes = 255;
 
