@@ -154,9 +154,9 @@ cycles-selftest: build/mipsel/selftest/cycles_selftest build/host/cyclecount
 build/mipsel/cycle_harness: build/mipsel/bench/cycle_harness.o build/mipsel/libturf_ref.a build/mipsel/libturf.a
 	$(CXX_mipsel) $(TARGET_FLAGS_mipsel) -o $@ $^ $(LDFLAGS_mipsel)
 
-# The corpus packed for the wall/line step's cycles and benchmarks: frames and
-# camera readings in one binary file that qemu runs read without JSON
-# (bench/frame_pack.hpp).
+# The corpus packed for the cycles and benchmarks of the wall/line and robot
+# steps: frames and camera readings in one binary file that qemu runs read
+# without JSON (bench/frame_pack.hpp).
 build/host/pack_frames: build/host/bench/pack_frames.o build/host/libturf_sim.a build/host/libturf.a
 	$(CXX_host) -o $@ $^
 build/corpus.pack: build/host/pack_frames build/corpus/index.json
@@ -181,6 +181,9 @@ geometry_cycles = for f in $(GEOMETRY_FUNCTIONS); do \
 # about 8 min; docs/performance.md).
 LINES_CORE_STRIDE := 10
 LINES_REF_STRIDE := 100
+# The robot step: every ROBOTS_STRIDE-th corpus frame and every frame in
+# which the core finds a robot (bench/robots_cycles; about 30 s traced).
+ROBOTS_STRIDE := 10
 
 cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/corpus.pack
 	@echo "== VR4300 cycles per call of the numerics, each over its test grid (build/mipsel/cycle_harness)"
@@ -189,6 +192,8 @@ cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/c
 	@$(call geometry_cycles,)
 	@echo "== VR4300 cycles per call of the wall/line step (build/corpus.pack; bench/lines_cycles)"
 	@bench/lines_cycles build/mipsel/cycle_harness build/corpus.pack $(LINES_CORE_STRIDE) $(LINES_REF_STRIDE)
+	@echo "== VR4300 cycles per call of the robot step (build/corpus.pack; bench/robots_cycles)"
+	@bench/robots_cycles build/mipsel/cycle_harness build/corpus.pack $(ROBOTS_STRIDE)
 
 numerics-table: build/host/turf build/mipsel/cycle_harness build/host/cyclecount
 	@$(call numerics_cycles,--format tsv) > build/numerics-cycles.tsv
@@ -251,6 +256,9 @@ pictures: build/host/turf
 # Exp. 2 (touch) and Table 5.1 (table51) on both corpora (thesis-like noise
 # and clean) with both rule sets (the project's defaults and the thesis's);
 # tables and CSV files in build/accuracy, Exp. 2's plot in docs/figures.
+# The robot-distance experiment (robot_ahead, Fig. 5.8/5.9) on both corpora
+# with both foot rules, its plot and pictures, and on robot_ahead re-rendered
+# clean without the painted lines (docs/accuracy.md).
 .PHONY: accuracy
 ACCURACY_DIR := build/accuracy
 ACCURACY_EXPERIMENTS := exp1 exp2 table51
@@ -259,6 +267,9 @@ ACCURACY_PICTURES := t51_none_gradient:table51_none_p-15_t-05 \
   t51_none_thesis:table51_none_p-15_t-05:--polarity:thesis:--edge-pixel:boundary \
   t51_d150_hidden:table51_d150_p-30_t-15 t51_d100_robot_edge:table51_d100_p-30_t-15 \
   exp1_far_stretch:line400_t-10_p+55
+# Robot frames docs/accuracy.md shows (NAME:CORPUS:FRAME), drawn by `turf robots --png`.
+ROBOTS_PICTURES := robots_d0300_body_edge:corpus:robot_d0300_t+05_p+00 \
+  robots_d0900_halfway_line:corpus-clean:robot_d0900_t+05_p+00
 accuracy: build/host/turf build/corpus/index.json build/corpus-clean/index.json | setup-plots
 	@mkdir -p $(ACCURACY_DIR) docs/figures && rm -f $(ACCURACY_DIR)/exp1-common-views.txt
 	@for c in corpus corpus-clean; do for r in default thesis; do for e in $(ACCURACY_EXPERIMENTS); do \
@@ -282,11 +293,43 @@ accuracy: build/host/turf build/corpus/index.json build/corpus-clean/index.json 
 	@for p in $(ACCURACY_PICTURES); do set -- $${p//:/ }; \
 	  build/host/turf lines build/corpus/$$2.pam $${@:3} --png docs/figures/accuracy_$$1.png > /dev/null || exit 1; \
 	  echo "docs/figures/accuracy_$$1.png"; done
+	@for c in corpus corpus-clean; do for f in pixel edge; do \
+	  build/host/turf robots-experiment --corpus build/$$c --foot $$f --markdown \
+	    --csv $(ACCURACY_DIR)/robots-$$c-$$f.csv --observations $(ACCURACY_DIR)/robots-$$c-$$f-observations.csv \
+	    > $(ACCURACY_DIR)/robots-$$c-$$f.md || { cat $(ACCURACY_DIR)/robots-$$c-$$f.md; exit 1; }; \
+	  echo "== turf robots-experiment --corpus build/$$c --foot $$f --markdown"; \
+	  cat $(ACCURACY_DIR)/robots-$$c-$$f.md; echo; done; done
+	@for f in pixel edge; do \
+	  build/host/turf robots-experiment --corpus build/corpus --foot $$f --actual-camera --markdown \
+	    --observations $(ACCURACY_DIR)/robots-corpus-$$f-actual-camera-observations.csv \
+	    > $(ACCURACY_DIR)/robots-corpus-$$f-actual-camera.md || exit 1; \
+	  echo "== turf robots-experiment --corpus build/corpus --foot $$f --actual-camera --markdown (diagnostic)"; \
+	  cat $(ACCURACY_DIR)/robots-corpus-$$f-actual-camera.md; echo; done
+	gnuplot -e "dir='$(ACCURACY_DIR)'; out='docs/figures'" docs/plots/accuracy_robots.gp
+	@echo "docs/figures/accuracy_robots.png"
+	@for p in $(ROBOTS_PICTURES); do set -- $${p//:/ }; \
+	  build/host/turf robots build/$$2/$$3.pam --png docs/figures/accuracy_$$1.png > /dev/null || exit 1; \
+	  echo "docs/figures/accuracy_$$1.png"; done
+	@seed=$$(sed -E 's/.*"seed":([0-9]+).*/\1/' build/corpus/robot_d0300_t-25_p+00.json); \
+	  build/host/turf render --pose -800,0,0 --tilt -25 --pan 0 --roll 0 --posture forward2 \
+	    --robot -487.5,0,180,red --seed $$seed -o $(ACCURACY_DIR)/robot_d0300_t-25_p+00.pam \
+	    --png docs/figures/accuracy_robots_d0300_no_stickers.png > /dev/null || exit 1; \
+	  cmp -s $(ACCURACY_DIR)/robot_d0300_t-25_p+00.pam build/corpus/robot_d0300_t-25_p+00.pam || \
+	    { echo "the re-rendered robot_d0300_t-25_p+00 differs from the corpus's"; exit 1; }; \
+	  echo "docs/figures/accuracy_robots_d0300_no_stickers.png (corpus frame robot_d0300_t-25_p+00 re-rendered)"
+	@docs/plots/robots_no_lines.sh build/host/turf build/corpus-clean $(ACCURACY_DIR)/robots-no-lines
+	@for f in pixel edge; do \
+	  build/host/turf robots-experiment --corpus $(ACCURACY_DIR)/robots-no-lines --foot $$f --markdown \
+	    --csv $(ACCURACY_DIR)/robots-no-lines-$$f.csv > $(ACCURACY_DIR)/robots-no-lines-$$f.md || exit 1; \
+	  echo "== turf robots-experiment --corpus $(ACCURACY_DIR)/robots-no-lines --foot $$f --markdown" \
+	    "(diagnostic: robot_ahead clean, painted lines removed)"; \
+	  cat $(ACCURACY_DIR)/robots-no-lines-$$f.md; echo; done
 
 # ------------------------------------------------------------ main job
 # What turf does so far: its integer numerics against libm, the thesis's
-# error analysis reproduced, a synthetic frame of the Table 5.1 scene, and
-# the walls and lines of it and of an Exp. 1 frame.
+# error analysis reproduced, a synthetic frame of the Table 5.1 scene, the
+# walls and lines of it and of an Exp. 1 frame, and the other robots of it and
+# of a robot 500 mm ahead.
 demo: build/host/turf
 	@echo "== integer numerics against libm (docs/numerics.md)"
 	@build/host/turf numerics
@@ -306,6 +349,13 @@ demo: build/host/turf
 	@build/host/turf lines build/demo/line400.pam --png build/demo/line400_lines.png
 	@echo "   pictures (points: left cyan, right magenta; segments: lines red, walls blue, unknown yellow):"
 	@echo "   build/demo/table51_lines.png build/demo/line400_lines.png"
+	@echo "== the other robots of the Table 5.1 frame, and of a robot 500 mm ahead (docs/robots.md)"
+	@build/host/turf robots build/demo/table51.pam --png build/demo/table51_robots.png
+	@build/host/turf render --pose -800,0,0 --tilt 5 --pan 0 --roll 0 --posture forward2 \
+	  --robot -287.5,0,180,blue --seed 3 -o build/demo/robot500.pam >/dev/null
+	@build/host/turf robots build/demo/robot500.pam --png build/demo/robot500_robots.png
+	@echo "   pictures (centre white, start line yellow, searches green/grey, foot red):"
+	@echo "   build/demo/table51_robots.png build/demo/robot500_robots.png"
 
 clean:
 	rm -rf build

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "corpus_ready.hpp"
 #include "frame_pack.hpp"
 #include "reference/lines.hpp"
 #include "turf/lines.hpp"
@@ -81,13 +82,7 @@ const Corpus& corpus() {
 }
 
 // Per iteration: every frame once. Counters: time per frame, votes (90 a point) per second.
-bool start(benchmark::State& state, const Corpus& c) {
-  if (!c.ok) {
-    state.SkipWithError("no corpus frames (make build/corpus.pack)");
-    return false;
-  }
-  return true;
-}
+bool start(benchmark::State& state, const Corpus& c) { return bench::corpus_ready(state, c.ok); }
 void finish(benchmark::State& state, const Corpus& c) {
   const double frames = static_cast<double>(c.frames.size());
   state.counters["per_frame"] = benchmark::Counter(frames, benchmark::Counter::kIsIterationInvariantRate |

@@ -13,6 +13,14 @@
 //   ref_libm       ref::extract_lines, Flavour::ideal (libm cos/sin per vote)
 //   lines_points   no measurement: prints "INDEX POINTS DROPPED SEGMENTS" per
 //                  frame of the core's step (run it untraced: toolchain/qemu-run)
+//
+// cycle_harness MODE PACK [STRIDE | @LIST]: the robot step (turf/robots.hpp,
+// kDefaultFootRule) over every STRIDE-th frame of the pack or over the frames
+// listed in the file LIST (one index a line, in that order); per frame the
+// camera model and transform first, then one call of the step:
+//   robots         turf::extract_robots (its stages are the functions it calls)
+//   robots_count   no measurement: prints "INDEX ROBOTS SEARCHES" per frame
+//                  (SEARCHES: search_foot calls, 0 when image_tilt fails)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -23,6 +31,7 @@
 #include "turf/camera.hpp"
 #include "turf/lines.hpp"
 #include "turf/numerics.hpp"
+#include "turf/robots.hpp"
 
 namespace {
 
@@ -108,6 +117,54 @@ int run_lines(const char* mode, const char* pack_path, std::uint32_t stride) {
   return 0;
 }
 
+// The robot step over a frame pack (see the top of this file). `list` (null:
+// every `stride`-th frame) names a file of frame indices.
+int run_robots(const char* mode, const char* pack_path, std::uint32_t stride, const char* list) {
+  const bool count = std::strcmp(mode, "robots_count") == 0;
+  if (!count && std::strcmp(mode, "robots") != 0) return -1;
+  static bench::FramePack pack;
+  if (!pack.open(pack_path)) return 1;
+  std::FILE* indices = nullptr;
+  if (list != nullptr && (indices = std::fopen(list, "r")) == nullptr) {
+    std::fprintf(stderr, "cycle_harness: cannot open %s\n", list);
+    return 1;
+  }
+  static bench::PackedFrame f;
+  static RobotWorkspace workspace;
+  static RobotResult result;
+  int status = 0;
+  for (std::uint32_t next = 0;; next += stride) {
+    std::uint32_t i = next;
+    if (indices != nullptr) {
+      unsigned long v = 0;
+      const int got = std::fscanf(indices, "%lu", &v);
+      if (got == EOF) break;
+      if (got != 1 || v >= pack.count()) {
+        std::fprintf(stderr, "cycle_harness: %s: not a frame index of %s\n", list, pack_path);
+        status = 1;
+        break;
+      }
+      i = static_cast<std::uint32_t>(v);
+    } else if (i >= pack.count()) {
+      break;
+    }
+    CameraModel model{};
+    CameraTransform transform{};
+    if (!pack.read(i, &f) || make_camera_model(kErs1100Camera, f.kind, &model) != Status::ok ||
+        camera_transform(kErs1100, f.head(), f.legs, &transform) != Status::ok) {
+      std::fprintf(stderr, "cycle_harness: %s: frame %u unreadable or without a camera transform\n", pack_path, i);
+      status = 1;
+      break;
+    }
+    g_sink = static_cast<std::int32_t>(
+                 extract_robots(f.frame, transform, model, kDefaultFootRule, &workspace, &result)) +
+             result.count;
+    if (count) std::printf("%u %d %d\n", i, result.count, result.tilt == Status::ok ? result.count : 0);
+  }
+  if (indices != nullptr) std::fclose(indices);
+  return status;
+}
+
 void run(const char* name, std::uint32_t stride) {
   if (std::strcmp(name, "camera_transform") == 0 || std::strcmp(name, "ground_point") == 0 ||
       std::strcmp(name, "image_tilt") == 0) {
@@ -168,21 +225,27 @@ void run(const char* name, std::uint32_t stride) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool lines = argc >= 2 && (std::strncmp(argv[1], "lines", 5) == 0 || std::strncmp(argv[1], "ref_", 4) == 0);
-  const int stride_arg = lines ? 3 : 2;
+  const bool robots = argc >= 2 && std::strncmp(argv[1], "robots", 6) == 0;
+  const bool pack_mode =
+      robots || (argc >= 2 && (std::strncmp(argv[1], "lines", 5) == 0 || std::strncmp(argv[1], "ref_", 4) == 0));
+  const int stride_arg = pack_mode ? 3 : 2;
   if (argc < stride_arg || argc > stride_arg + 1) {
     std::fprintf(stderr,
                  "usage: cycle_harness FUNCTION [STRIDE]\n"
-                 "       cycle_harness lines|ref_table|ref_libm|lines_points PACK [STRIDE]\n");
+                 "       cycle_harness lines|ref_table|ref_libm|lines_points PACK [STRIDE]\n"
+                 "       cycle_harness robots|robots_count PACK [STRIDE | @LIST]\n");
     return 2;
   }
-  const long stride = argc == stride_arg + 1 ? std::strtol(argv[stride_arg], nullptr, 10) : 1;
+  const char* list = robots && argc == stride_arg + 1 && argv[stride_arg][0] == '@' ? argv[stride_arg] + 1 : nullptr;
+  const long stride =
+      argc == stride_arg + 1 && list == nullptr ? std::strtol(argv[stride_arg], nullptr, 10) : 1;
   if (stride < 1) {
     std::fprintf(stderr, "cycle_harness: STRIDE must be >= 1\n");
     return 2;
   }
-  if (lines) {
-    const int status = run_lines(argv[1], argv[2], static_cast<std::uint32_t>(stride));
+  if (pack_mode) {
+    const int status = robots ? run_robots(argv[1], argv[2], static_cast<std::uint32_t>(stride), list)
+                              : run_lines(argv[1], argv[2], static_cast<std::uint32_t>(stride));
     if (status < 0) std::fprintf(stderr, "cycle_harness: unknown mode '%s'\n", argv[1]);
     return status < 0 ? 2 : status;
   }

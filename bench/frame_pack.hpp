@@ -1,6 +1,7 @@
-// The corpus packed for the wall/line measurements (bench/ only): every frame
-// of build/corpus with the robot's camera reading from its side file, in one
-// binary file that a program under qemu reads without parsing JSON.
+// The corpus packed for the wall/line and robot measurements (bench/ only):
+// every frame of build/corpus with the robot's camera reading from its side
+// file, in one binary file that a program under qemu reads without parsing
+// JSON.
 // bench/pack_frames (host) writes it; the cycle harness and the Google
 // Benchmark read it.
 //

@@ -19,6 +19,7 @@
 #include "reference/numerics_grid.hpp"
 #include "turf/lines.hpp"
 #include "turf/numerics.hpp"
+#include "turf/robots.hpp"
 #include "turf/tables.hpp"
 
 namespace turf {
@@ -159,6 +160,48 @@ LineDigests digest_line_frames() {
 
 std::uint64_t digest_lines() { return digest_line_frames().lines; }
 
+// The robot step over the same frames: the filtered planes, the robots, every
+// search and both foot rules' observations.
+std::uint64_t digest_robots() {
+  std::vector<std::string> names;
+  std::string error;
+  if (!testing::corpus_names(testing::kCorpusDir, &names, &error)) return 0;
+  Digest d;
+  auto w = std::make_unique<RobotWorkspace>();
+  auto r = std::make_unique<RobotResult>();
+  auto file = std::make_unique<testing::CorpusFile>();
+  for (std::size_t i = 0; i < names.size(); i += 50) {
+    if (!testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) return 0;
+    CameraModel model{};
+    CameraTransform t{};
+    (void)make_camera_model(kErs1100Camera, file->kind, &model);
+    (void)camera_transform(kErs1100, testing::reading_head(file->reading), testing::reading_legs(file->reading), &t);
+    for (const FootRule rule : {FootRule::pixel, FootRule::edge}) {
+      d.add(static_cast<std::uint32_t>(extract_robots(file->frame, t, model, rule, w.get(), r.get())));
+      d.add(r->count);
+      d.add(static_cast<std::uint32_t>(r->tilt));
+      for (int k = 0; k < r->count; ++k) {
+        const StickerBlob& b = r->blobs[k];
+        const FootSearch& f = r->searches[k];
+        const RobotObservation& o = r->observations[k];
+        for (const std::int32_t v : {static_cast<std::int32_t>(b.team), b.pixels, b.centre_x, b.centre_y, f.phi_step,
+                                     f.chosen, f.foot_x, f.foot_y, static_cast<std::int32_t>(f.carpet_distance),
+                                     static_cast<std::int32_t>(o.status), o.position.x, o.position.y, o.distance}) {
+          d.add(v);
+        }
+        for (int u = 0; u < kFootSearches; ++u) {
+          d.add(f.start_x[u]);
+          d.add(static_cast<std::int32_t>(f.result[u]) | f.distance[u] << 8);
+        }
+      }
+    }
+    for (const auto& row : w->planes.c) {
+      for (const std::uint8_t c : row) d.add(static_cast<std::uint32_t>(c));
+    }
+  }
+  return d.h;
+}
+
 const Golden kGolden[] = {
     {"sincos_q30", digest_sincos, 0x349031de6cbc5fa4ull},
     {"atan2_angle", digest_atan2, 0x6f581003c23bf1f7ull},
@@ -168,6 +211,7 @@ const Golden kGolden[] = {
     {"div_round", digest_division, 0x69a06fc93ebdeb13ull},
     {"kHoughTrig", digest_tables, 0x67ccafcc9e2d799aull},
     {"extract_lines", digest_lines, 0x1930ed3e9b295de4ull},
+    {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
 };
 
 // The corpus frames the extract_lines digest is over.

@@ -30,7 +30,8 @@ enum CdtBit : std::uint8_t {
   kCdtRed = 1u << 7,
 };
 
-struct Frame {
+// 4-aligned, so that the core may read a row's bytes a word at a time.
+struct alignas(4) Frame {
   std::uint8_t y[kImageHeight][kImageWidth];
   std::uint8_t u[kImageHeight][kImageWidth];
   std::uint8_t v[kImageHeight][kImageWidth];

@@ -31,6 +31,12 @@ bool parse_number(const char* text, double* out) {
   return true;
 }
 
+bool parse_choice(const std::string& value, const char* a, const char* b, bool* is_a) {
+  if (value != a && value != b) return false;
+  *is_a = value == a;
+  return true;
+}
+
 bool parse_triple(const char* text, double out[3]) {
   if (text == nullptr) return false;
   std::string s(text);
@@ -187,6 +193,24 @@ bool to_core_camera(const CameraOptions& o, HeadAngles* head, LegHeights* legs, 
     return false;
   }
   return true;
+}
+
+int read_frame_input(const std::string& pam_path, const CameraOptions& options, FrameInput* out) {
+  std::string why;
+  Status parse_status = Status::ok;
+  if (!sim::read_frame(pam_path, &out->frame, &why, &parse_status)) {
+    return fail(parse_status == Status::ok ? std::string("cannot_read") : status_name(parse_status), why);
+  }
+  out->camera = options;
+  std::string camera_status;
+  if (!camera_for_frame(pam_path, &out->camera, &camera_status, &why)) {
+    return fail(camera_status, why, camera_status == "invalid_argument" || camera_status == "unknown_posture");
+  }
+  if (!to_core_camera(out->camera, &out->head, &out->legs, &why)) return fail(Status::invalid_argument, why);
+  Status s = make_camera_model(kErs1100Camera, out->camera.kind, &out->model);
+  if (s == Status::ok) s = camera_transform(kErs1100, out->head, out->legs, &out->transform);
+  if (s == Status::ok) s = ref::camera_transform(kErs1100, out->head, out->legs, &out->ref_transform);
+  return s == Status::ok ? 0 : fail(s, camera_status_message(s));
 }
 
 std::string camera_status_message(Status s) {

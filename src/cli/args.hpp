@@ -5,8 +5,10 @@
 
 #include <string>
 
+#include "reference/camera_geometry.hpp"
 #include "turf/angle.hpp"
 #include "turf/camera.hpp"
+#include "turf/frame.hpp"
 #include "turf/status.hpp"
 
 namespace turf {
@@ -16,6 +18,8 @@ namespace cli {
 bool parse_number(const char* text, double* out);
 // "a,b,c" -> three numbers.
 bool parse_triple(const char* text, double out[3]);
+// An option's value that must be one of two words: *is_a tells which.
+bool parse_choice(const std::string& value, const char* a, const char* b, bool* is_a);
 
 // Units at the API edge, rounded to the nearest step of the core's formats;
 // false when the value does not fit the format.
@@ -52,6 +56,21 @@ bool to_core_camera(const CameraOptions& o, HeadAngles* head, LegHeights* legs, 
 
 // What a camera-geometry status means, for an error message.
 std::string camera_status_message(Status s);
+
+// A frame file and its camera state (camera_for_frame) in the core's formats,
+// with the core's and the reference's transform and the camera model. On
+// failure: prints {"status","error"} and returns the exit status (1, or 2 for
+// bad usage); 0 on success.
+struct FrameInput {
+  Frame frame;
+  CameraOptions camera;
+  HeadAngles head;
+  LegHeights legs;
+  CameraModel model;
+  CameraTransform transform;
+  ref::Transform ref_transform;
+};
+int read_frame_input(const std::string& pam_path, const CameraOptions& options, FrameInput* out);
 
 // Prints {"status":"<name>","error":"<message>"} and returns the exit status
 // for a failure: 2 for usage errors (Status::invalid_argument from parsing), 1 otherwise.

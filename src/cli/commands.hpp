@@ -12,7 +12,9 @@ int error_analysis_command(int argc, char** argv);
 int render_command(int argc, char** argv);
 int corpus_command(int argc, char** argv);
 int lines_command(int argc, char** argv);
+int robots_command(int argc, char** argv);
 int lines_experiment_command(int argc, char** argv);
+int robots_experiment_command(int argc, char** argv);
 
 }  // namespace cli
 }  // namespace turf

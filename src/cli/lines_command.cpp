@@ -116,12 +116,6 @@ void draw(Canvas* canvas, const std::vector<PointOut>& points, const std::vector
   }
 }
 
-bool parse_choice(const std::string& value, const char* a, const char* b, bool* is_a) {
-  if (value != a && value != b) return false;
-  *is_a = value == a;
-  return true;
-}
-
 }  // namespace
 
 int lines_command(int argc, char** argv) {
@@ -162,28 +156,17 @@ int lines_command(int argc, char** argv) {
   }
   if (frame_path.empty()) return fail(Status::invalid_argument, std::string("no frame given; ") + kUsage, true);
 
-  Frame frame{};
+  const auto input = std::make_unique<FrameInput>();
+  if (const int rc = read_frame_input(frame_path, camera, input.get())) return rc;
+  const Frame& frame = input->frame;
   std::string why;
-  Status parse_status = Status::ok;
-  if (!sim::read_frame(frame_path, &frame, &why, &parse_status)) {
-    return fail(parse_status == Status::ok ? std::string("cannot_read") : status_name(parse_status), why);
-  }
-  std::string camera_status;
-  if (!camera_for_frame(frame_path, &camera, &camera_status, &why)) {
-    return fail(camera_status, why, camera_status == "invalid_argument" || camera_status == "unknown_posture");
-  }
-  HeadAngles head{};
-  LegHeights legs{};
-  if (!to_core_camera(camera, &head, &legs, &why)) return fail(Status::invalid_argument, why);
 
   std::vector<PointOut> points;
   std::vector<SegmentOut> segments;
   int edge_points = 0, dropped = 0;
   if (reference) {
-    ref::Transform t{};
-    const Status s = ref::camera_transform(kErs1100, head, legs, &t);
-    if (s != Status::ok) return fail(s, camera_status_message(s));
-    const ref::LinesD r = ref::extract_lines(frame, t, kErs1100Camera, camera.kind, params, ref::Flavour::reference);
+    const ref::LinesD r = ref::extract_lines(frame, input->ref_transform, kErs1100Camera, input->camera.kind, params,
+                                             ref::Flavour::reference);
     edge_points = static_cast<int>(r.points.size());
     for (const ref::EdgePointD& p : r.points) points.push_back(PointOut{p.x, p.y, p.polarity});
     for (std::size_t k = 0; k < r.segments.size(); ++k) {
@@ -195,14 +178,9 @@ int lines_command(int argc, char** argv) {
       segments.push_back(s_out);
     }
   } else {
-    CameraModel model{};
-    CameraTransform t{};
-    Status s = make_camera_model(kErs1100Camera, camera.kind, &model);
-    if (s == Status::ok) s = camera_transform(kErs1100, head, legs, &t);
-    if (s != Status::ok) return fail(s, camera_status_message(s));
     const auto workspace = std::make_unique<LineWorkspace>();
     LineResult result{};
-    s = extract_lines(frame, t, model, params, workspace.get(), &result);
+    const Status s = extract_lines(frame, input->transform, input->model, params, workspace.get(), &result);
     if (s != Status::ok) return fail(s, "the wall/line step failed");
     edge_points = result.edge_points;
     dropped = result.edge_points_dropped;

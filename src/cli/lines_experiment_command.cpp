@@ -7,7 +7,6 @@
 // docs/accuracy.md gives the matching rule and the results.
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,6 +14,7 @@
 
 #include "cli/args.hpp"
 #include "cli/commands.hpp"
+#include "cli/experiment.hpp"
 #include "sim/frame_files.hpp"
 #include "sim/json.hpp"
 #include "turf/lines.hpp"
@@ -61,57 +61,10 @@ segment matched to the line; visible: a view where some edge of it has
 visible_px >= 10 (the truth's occlusion-aware length).
 )";
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMinReliability = 10;
 constexpr double kLambdaScaleMm = 50.0, kZetaScaleDeg = 10.0, kAcceptCost = 3.0;
 constexpr double kHalfLineMm = 12.5;
 constexpr double kVisibleMinPx = 10.0;
-
-// ------------------------------------------------------------------ statistics
-
-struct Stat {
-  std::vector<double> v;
-  void add(double x) { v.push_back(x); }
-  int n() const { return static_cast<int>(v.size()); }
-  double mean() const {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? kNaN : s / static_cast<double>(v.size());
-  }
-  // Sample standard deviation (n - 1).
-  double sd() const {
-    if (v.size() < 2) return kNaN;
-    const double m = mean();
-    double s = 0;
-    for (double x : v) s += (x - m) * (x - m);
-    return std::sqrt(s / static_cast<double>(v.size() - 1));
-  }
-  double rms() const {
-    double s = 0;
-    for (double x : v) s += x * x;
-    return v.empty() ? kNaN : std::sqrt(s / static_cast<double>(v.size()));
-  }
-};
-
-Json num(double x) { return std::isfinite(x) ? Json::number(std::round(x * 1e4) / 1e4) : Json(); }
-
-Json stat_json(const Stat& s) {
-  return Json::object().set("n", Json::number(s.n())).set("mean", num(s.mean())).set("sd", num(s.sd()));
-}
-
-std::string fmt(double x, int decimals) {
-  if (!std::isfinite(x)) return "-";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
-  std::string s = buf;
-  if (s == "-0" || s.compare(0, 3, "-0.") == 0) {
-    bool zero = true;
-    for (char c : s) zero = zero && (c == '-' || c == '0' || c == '.');
-    if (zero) s = s.substr(1);
-  }
-  return s;
-}
 
 double wrap_deg(double d) {
   double w = std::fmod(d + 180.0, 360.0);
@@ -171,19 +124,6 @@ struct FrameRun {
     return false;
   }
 };
-
-bool read_text(const std::string& path, std::string* out, std::string* error) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    *error = path + ": cannot open";
-    return false;
-  }
-  char buf[65536];
-  out->clear();
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) out->append(buf, n);
-  std::fclose(f);
-  return true;
-}
 
 const char* kind_name(LineKind k) {
   return k == LineKind::wall ? "wall" : k == LineKind::line ? "line" : "unknown";
@@ -274,33 +214,6 @@ void match(const std::vector<TruthEdgeRef>& edges, Observation* o) {
       }
     }
   }
-}
-
-// The actual camera state a frame was rendered with (its side file's
-// truth.camera), as camera options: a diagnostic that takes the camera
-// state's errors (encoder noise, legs off the posture table) out.
-bool actual_camera(const std::string& pam, CameraOptions* o, std::string* error) {
-  sim::CameraState state;
-  Json side;
-  if (!sim::read_sidecar(sim::sidecar_path(pam), &state, &side, error)) return false;
-  const Json* truth = side.find("truth");
-  const Json* cam = truth != nullptr ? truth->find("camera") : nullptr;
-  const Json* model = side.find("camera");
-  if (cam == nullptr || cam->find("tilt_deg") == nullptr || cam->find("pan_deg") == nullptr ||
-      cam->find("roll_deg") == nullptr || cam->find("legs_mm") == nullptr || cam->find("legs_mm")->items().size() != 3) {
-    *error = pam + ": side file without truth.camera";
-    return false;
-  }
-  o->tilt = cam->find("tilt_deg")->as_number();
-  o->pan = cam->find("pan_deg")->as_number();
-  o->roll = cam->find("roll_deg")->as_number();
-  for (std::size_t k = 0; k < 3; ++k) o->legs_mm[k] = cam->find("legs_mm")->items()[k].as_number();
-  o->have_tilt = o->have_pan = o->have_roll = o->have_legs = true;
-  if (model != nullptr && model->type() == Json::Type::string) {
-    o->kind = model->as_string() == "thesis" ? CameraKind::thesis : CameraKind::pinhole;
-    o->have_kind = true;
-  }
-  return true;
 }
 
 // One frame through the core, as `turf lines FRAME.pam` runs it, and its
@@ -493,8 +406,6 @@ Json summary_json(const Summary& s) {
                        .set("unknown", Json::number(s.kind_unknown)));
 }
 
-std::string percent(int a, int b) { return b == 0 ? "-" : fmt(100.0 * a / b, 0) + "%"; }
-
 // How often field_toward_robot was right for the penalty line's segments.
 std::string field_side_summary(const Summary& s) {
   return "field_toward_robot of the j 9 segments: right for " + std::to_string(s.edge_toward_right[0]) + " of " +
@@ -521,20 +432,6 @@ constexpr ThesisRow kTable51[] = {
     {100, 35, 17, 382, 32, -2.4, 7.3}, {150, 33, 18, 399, 54, -2.8, 8.6}, {200, 32, 17, 376, 49, -1.4, 6.8},
     {250, 15, 8, 378, 28, -3.3, 4.0},
 };
-
-bool write_file(const std::string& path, const std::string& text, std::string* error) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr || std::fwrite(text.data(), 1, text.size(), f) != text.size()) {
-    if (f != nullptr) std::fclose(f);
-    *error = path + ": cannot write";
-    return false;
-  }
-  if (std::fclose(f) != 0) {
-    *error = path + ": cannot write";
-    return false;
-  }
-  return true;
-}
 
 std::string observations_csv(const std::vector<FrameRun>& frames) {
   std::string out =
@@ -600,15 +497,11 @@ int lines_experiment_command(int argc, char** argv) {
   const LineParams params = thesis_rules ? kThesisLineParams : kDefaultLineParams;
   const char* rules_name = thesis_rules ? "thesis" : "default";
 
-  std::string text, why;
+  std::string why, index_status;
   Json index;
-  if (!read_text(dir + "/index.json", &text, &why)) return fail("cannot_read", why + " (make corpus renders it)");
-  if (!sim::parse_json(text, &index, &why)) return fail("bad_index", dir + "/index.json: " + why);
+  bool clean = false;
+  if (!read_corpus_index(dir, &index, &clean, &index_status, &why)) return fail(index_status, why);
   const Json* list = index.find("frames");
-  if (list == nullptr || list->type() != Json::Type::array) return fail("bad_index", dir + "/index.json: no frames");
-  const Json* settings = index.find("settings");
-  const Json* y_noise = settings != nullptr ? settings->find("y_noise") : nullptr;
-  const bool clean = y_noise != nullptr && y_noise->is_number() && y_noise->as_number() == 0;
 
   const auto workspace = std::make_unique<LineWorkspace>();
   std::vector<FrameRun> frames;
@@ -786,13 +679,7 @@ int lines_experiment_command(int argc, char** argv) {
     out.set("goals", Json::object().set("seen_in_45_of_54_at_every_d", Json::boolean(every_d)));
     md += "\nAll d: " + field_side_summary(all) + "\n";
   }
-  if (!csv.empty() && !write_file(csv, csv_text, &why)) return fail("cannot_write", why);
-  if (markdown) {
-    std::fputs(md.c_str(), stdout);
-  } else {
-    std::printf("%s\n", out.dump().c_str());
-  }
-  return 0;
+  return emit_results(csv, csv_text, markdown, md, out);
 }
 
 }  // namespace cli

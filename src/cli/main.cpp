@@ -22,8 +22,11 @@ const Command kCommands[] = {
     {"render", turf::cli::render_command, "one synthetic frame with its truth: --pose --tilt ... -o NAME.pam"},
     {"corpus", turf::cli::corpus_command, "the deterministic scenario corpus: --seed S -o DIR"},
     {"lines", turf::cli::lines_command, "walls and lines of a frame and their (lambda, zeta): FRAME.pam (--help)"},
+    {"robots", turf::cli::robots_command, "other robots of a frame and where they stand: FRAME.pam (--help)"},
     {"lines-experiment", turf::cli::lines_experiment_command,
      "the thesis's wall/line experiments on a corpus: exp1|exp2|table51 --corpus DIR (--help)"},
+    {"robots-experiment", turf::cli::robots_experiment_command,
+     "the thesis's robot-distance experiment on a corpus: --corpus DIR [--foot pixel|edge] (--help)"},
 };
 
 int usage(std::FILE* out) {
