@@ -2,6 +2,10 @@
 #ifndef TURF_TABLES_HPP
 #define TURF_TABLES_HPP
 
+#include <cstdint>
+
+#include "turf/angle.hpp"
+#include "turf/field.hpp"
 #include "turf/fixed.hpp"
 
 namespace turf {
@@ -26,6 +30,73 @@ extern const HoughTrig kHoughTrig;
 constexpr int kHoughRhoMin = -87;
 constexpr int kHoughRhoMax = 106;
 constexpr int kHoughRhoCells = kHoughRhoMax - kHoughRhoMin + 1;
+
+// ------------------------------------------------------------------ localization (localization.hpp)
+
+// sin(k * 90 deg / 512), k = 0..512, in q30: a quarter wave that any sin or
+// cos interpolates linearly (src/core/fine_trig.hpp; error < 1.2e-6). Built
+// from the core's own sin (trig_kernel.hpp).
+constexpr int kSinTableSteps = 512;
+struct SinTable {
+  q30 v[kSinTableSteps + 1];
+};
+extern const SinTable kSinTable;
+
+// The standard normal quantiles of gauss_q12 in q12: q[i] = Phi^-1(1/2 +
+// i / 1024) for i = 0..511 and q[512] = Phi^-1(1/2 + 511.75 / 1024), rounded
+// to nearest (generated with Python's statistics.NormalDist; a test checks
+// every entry against the reference's inverse CDF).
+constexpr int kGaussBins = 512;
+struct GaussQuantiles {
+  std::int16_t q12[kGaussBins + 1];
+};
+extern const GaussQuantiles kGaussQuantiles;
+
+// 2^-(k / 256), k = 0..256, in q30 (2^-0 = 2^30 exactly), from the core's own
+// exp kernel: exp(-e) = 2^-(e log2 e) of the likelihoods, interpolated.
+constexpr int kExp2Steps = 256;
+struct Exp2Table {
+  q30 v[kExp2Steps + 1];
+};
+extern const Exp2Table kExp2Table;
+
+// The wall/line noise model, eq. 4.3.12-4.3.13, at lambda_j = 16 k mm, k =
+// 0..256 (kLineNoiseStepShift: 2^8 q4 units a step). Computed at compile time
+// in integers from the equations' exact decimal coefficients:
+//   sigma_lambda = (2 l^2 - 869 l + 196950) / 10^4 mm,
+//   sigma_zeta   = (7 l^2 + 7000 l + 33993000) / 10^7 deg  (l in mm).
+constexpr int kLineNoiseStepShift = 8;
+constexpr int kLineNoiseSteps = 256;
+struct LineNoiseEntry {
+  std::uint32_t inv_lambda_q30;  // 1 / (sqrt 2 sigma_lambda), per 1/16 mm, q30
+  std::uint32_t inv_zeta_q30;    // 1 / (sqrt 2 sigma_zeta), per 2^-20 turn, q30
+  std::uint32_t peak;            // 1 / (2 pi sigma_lambda sigma_zeta) in 1/(mm deg), times 2^31
+  std::int32_t sigma_lambda_q4;  // sigma_lambda, mm_q4
+  std::uint32_t sigma_zeta_bam;  // sigma_zeta, binary angle units
+};
+struct LineNoiseTable {
+  LineNoiseEntry e[kLineNoiseSteps + 1];
+};
+extern const LineNoiseTable kLineNoise;
+
+// The field's eleven lines as the SRL weighs them (kFieldLines): line j is
+// u_p(x, y) = rho_j with u_p = y cos(kappa) - x sin(kappa) for one of the
+// kLineDirections distinct kappas p; the direction from a robot to its foot
+// of perpendicular is kappa + 90 deg where u < rho and kappa - 90 deg where
+// u > rho; and the part of the line inside the field runs from `from` to `to`.
+constexpr int kLineDirections = 4;  // kappa = 0, 90, -45, 45 deg
+struct SrlLine {
+  std::int32_t direction;  // p
+  mm_q4 rho;
+  Angle foot_if_below;  // kappa + 90 deg: towards the foot where u < rho
+  Angle foot_if_above;  // kappa - 90 deg
+  mm_q4 from_x, from_y, to_x, to_y;
+};
+struct SrlLines {
+  q30 cos[kLineDirections], sin[kLineDirections];
+  SrlLine line[kFieldLineCount];
+};
+extern const SrlLines kSrlLines;
 
 }  // namespace turf
 

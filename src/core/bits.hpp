@@ -1,9 +1,12 @@
-// Internal: bit counting for the field mask (lines.hpp). MIPS II has no
+// Internal: bit counting for the field mask (lines.hpp) and the particle
+// filter's weights (localization.hpp). MIPS II has no
 // population count and no count-leading-zeros instruction.
 #ifndef TURF_CORE_BITS_HPP
 #define TURF_CORE_BITS_HPP
 
 #include <cstdint>
+
+#include "turf/fixed.hpp"
 
 namespace turf {
 namespace bits {
@@ -20,6 +23,12 @@ constexpr int popcount32(std::uint32_t v) noexcept {
 
 // Bits 0 .. n-1 set, 0 <= n <= 32.
 constexpr std::uint32_t low_bits(int n) noexcept { return n >= 32 ? 0xFFFFFFFFu : (1u << n) - 1u; }
+
+// The index of the highest set bit of v > 0 (0 .. 63).
+constexpr int highest_bit64(std::uint64_t v) noexcept {
+  const auto hi = static_cast<std::uint32_t>(v >> 32);
+  return hi != 0 ? 63 - clz32(hi) : 31 - clz32(static_cast<std::uint32_t>(v));
+}
 
 }  // namespace bits
 }  // namespace turf

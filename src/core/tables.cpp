@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "exp_kernel.hpp"
 #include "trig_kernel.hpp"
 #include "turf/camera.hpp"
 #include "turf/field.hpp"
@@ -104,5 +105,177 @@ constexpr Landmark kLandmarks[kLandmarkCount] = {
     {"green/pink", mm_to_q16(0), mm_to_q16(-1100), kCdtGreen, kCdtPink},
     {"yellow/pink", mm_to_q16(1350), mm_to_q16(-1100), kCdtYellow, kCdtPink},
 };
+
+}  // namespace turf
+
+// ------------------------------------------------------------------ localization
+
+namespace turf {
+
+namespace {
+
+constexpr SinTable make_sin_table() {
+  SinTable t{};
+  for (int k = 0; k <= kSinTableSteps; ++k) {
+    // k * 2^30 / 512 binary angle units: exact.
+    t.v[k] = trig::sin(Angle{static_cast<std::uint32_t>(k) << (30 - 9)});
+  }
+  return t;
+}
+static_assert(kSinTableSteps == 1 << 9, "the shift above");
+
+constexpr Exp2Table make_exp2_table() {
+  Exp2Table t{};
+  for (int k = 0; k < kExp2Steps; ++k) {
+    t.v[k] = static_cast<q30>(exp_kernel::exp2_neg_fraction(static_cast<std::uint32_t>(k) << 24));
+  }
+  t.v[0] = kQ30One;               // 2^-0 exactly (the kernel's is 1 unit short)
+  t.v[kExp2Steps] = kQ30One / 2;  // 2^-1
+  return t;
+}
+
+// Eq. 4.3.12-4.3.13 with the printed coefficients as exact integers, lambda
+// in whole mm: sigma_lambda in 1e-4 mm, sigma_zeta in 1e-7 deg.
+constexpr std::int64_t sigma_lambda_e4(std::int64_t l) { return 2 * l * l - 869 * l + 196950; }
+constexpr std::int64_t sigma_zeta_e7(std::int64_t l) { return 7 * l * l + 7000 * l + 33993000; }
+constexpr std::int64_t div_round_u(std::int64_t num, std::int64_t den) { return (2 * num + den) / (2 * den); }
+
+constexpr std::int64_t kInvSqrt2Q30 = 759250125;  // 2^30 / sqrt 2, rounded
+
+constexpr LineNoiseTable make_line_noise() {
+  LineNoiseTable t{};
+  for (int k = 0; k <= kLineNoiseSteps; ++k) {
+    const std::int64_t l = 16 * k;  // mm
+    const std::int64_t sl = sigma_lambda_e4(l), sz = sigma_zeta_e7(l);
+    LineNoiseEntry& e = t.e[k];
+    // 2^30 / (sqrt 2 * 16 sl / 10^4): per 1/16 mm.
+    e.inv_lambda_q30 = static_cast<std::uint32_t>(div_round_u(kInvSqrt2Q30 * 10000, 16 * sl));
+    // 2^30 / (sqrt 2 * (sz / 10^7) * 2^20 / 360): per 2^-20 turn.
+    e.inv_zeta_q30 = static_cast<std::uint32_t>(div_round_u(kInvSqrt2Q30 * 3600000000, sz << 20));
+    // 2^31 / (2 pi (sl / 10^4) (sz / 10^7)), 2 pi ~ 710 / 113 (8.5e-8 relative), in two roundings.
+    const std::int64_t a = div_round_u((std::int64_t{1} << 31) * 10000 * 113, 710 * sl);
+    e.peak = static_cast<std::uint32_t>(div_round_u(a * 10000000, sz));
+    e.sigma_lambda_q4 = static_cast<std::int32_t>(div_round_u(sl * 16, 10000));
+    e.sigma_zeta_bam = static_cast<std::uint32_t>(div_round_u(sz << 32, 3600000000));
+  }
+  return t;
+}
+
+// 1 / (2 pi 10.25 3.40): the densest reading (sigma_lambda's minimum near 217
+// mm) fits the likelihood format's documented 2^24.
+constexpr bool peaks_fit(const LineNoiseTable& t) {
+  for (const LineNoiseEntry& e : t.e) {
+    if (e.peak >= (1u << 24) || e.inv_lambda_q30 >= (1u << 23) || e.inv_zeta_q30 >= (1u << 17)) return false;
+  }
+  return true;
+}
+
+// The field's lines for the SRL: kFieldLines' kappas are 0, 90, -45 and 45 deg.
+constexpr Angle kSrlDirections[kLineDirections] = {angle_from_deg(0), angle_from_deg(90), angle_from_deg(-45),
+                                                  angle_from_deg(45)};
+// The part of each line inside the field (mm), in kFieldLines' order.
+constexpr std::int32_t kSrlSegmentsMm[kFieldLineCount][4] = {
+    {-1100, 900, 1100, 900},    // touch line 1: y = 900
+    {-1100, -900, 1100, -900},  // touch line 2: y = -900
+    {-1400, -600, -1400, 600},  // goal line 1: x = -1400
+    {1400, -600, 1400, 600},    // goal line 2: x = 1400
+    {1100, 900, 1400, 600},     // corner 1: x + y = 2000
+    {-1100, 900, -1400, 600},   // corner 2: y - x = 2000
+    {-1100, -900, -1400, -600}, // corner 3: x + y = -2000
+    {1100, -900, 1400, -600},   // corner 4: x - y = 2000
+    {-950, -900, -950, 900},    // penalty line 1: x = -950
+    {950, -900, 950, 900},      // penalty line 2: x = 950
+    {0, -900, 0, 900},          // halfway line: x = 0
+};
+
+constexpr SrlLines make_srl_lines() {
+  SrlLines t{};
+  for (int p = 0; p < kLineDirections; ++p) {
+    const SinCos sc = trig::sincos(kSrlDirections[p]);
+    t.cos[p] = sc.cos;
+    t.sin[p] = sc.sin;
+  }
+  for (int j = 0; j < kFieldLineCount; ++j) {
+    const FieldLine& f = kFieldLines[j];
+    SrlLine& l = t.line[j];
+    l.direction = -1;
+    for (int p = 0; p < kLineDirections; ++p) {
+      if (kSrlDirections[p] == f.kappa) l.direction = p;
+    }
+    l.rho = static_cast<mm_q4>(round_shift(f.rho, kMm16Shift - kMmShift));
+    l.foot_if_below = f.kappa + kAngleQuarterTurn;
+    l.foot_if_above = f.kappa - kAngleQuarterTurn;
+    l.from_x = kSrlSegmentsMm[j][0] * kMmOne;
+    l.from_y = kSrlSegmentsMm[j][1] * kMmOne;
+    l.to_x = kSrlSegmentsMm[j][2] * kMmOne;
+    l.to_y = kSrlSegmentsMm[j][3] * kMmOne;
+  }
+  return t;
+}
+
+// Every line has one of the four directions, and both ends of its segment
+// lie on it (to within the corner rho's rounding, 1/16 mm).
+constexpr bool srl_lines_consistent(const SrlLines& t) {
+  for (const SrlLine& l : t.line) {
+    if (l.direction < 0) return false;
+    const std::int64_t c = t.cos[l.direction], s = t.sin[l.direction];
+    for (int end = 0; end < 2; ++end) {
+      const std::int64_t x = end == 0 ? l.from_x : l.to_x, y = end == 0 ? l.from_y : l.to_y;
+      const std::int64_t u = round_shift(y * c - x * s, kQ30Shift);
+      if (u - l.rho > 1 || l.rho - u > 1) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+constexpr SinTable kSinTable = make_sin_table();
+static_assert(kSinTable.v[0] == 0 && kSinTable.v[kSinTableSteps] == kQ30One, "sin 0 = 0, sin 90 = 1");
+
+constexpr GaussQuantiles kGaussQuantiles = {{
+    0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150,
+    160, 170, 181, 191, 201, 211, 221, 231, 241, 251, 261, 271, 281, 291, 301, 311,
+    321, 331, 341, 351, 361, 371, 382, 392, 402, 412, 422, 432, 442, 452, 462, 472,
+    482, 492, 503, 513, 523, 533, 543, 553, 563, 573, 584, 594, 604, 614, 624, 634,
+    644, 654, 665, 675, 685, 695, 705, 716, 726, 736, 746, 756, 766, 777, 787, 797,
+    807, 818, 828, 838, 848, 858, 869, 879, 889, 900, 910, 920, 930, 941, 951, 961,
+    972, 982, 992, 1003, 1013, 1023, 1034, 1044, 1054, 1065, 1075, 1085, 1096, 1106, 1117, 1127,
+    1137, 1148, 1158, 1169, 1179, 1190, 1200, 1211, 1221, 1232, 1242, 1253, 1263, 1274, 1284, 1295,
+    1305, 1316, 1326, 1337, 1347, 1358, 1369, 1379, 1390, 1400, 1411, 1422, 1432, 1443, 1454, 1464,
+    1475, 1486, 1497, 1507, 1518, 1529, 1539, 1550, 1561, 1572, 1583, 1593, 1604, 1615, 1626, 1637,
+    1648, 1658, 1669, 1680, 1691, 1702, 1713, 1724, 1735, 1746, 1757, 1768, 1779, 1790, 1801, 1812,
+    1823, 1834, 1845, 1856, 1868, 1879, 1890, 1901, 1912, 1923, 1935, 1946, 1957, 1968, 1979, 1991,
+    2002, 2013, 2025, 2036, 2047, 2059, 2070, 2081, 2093, 2104, 2116, 2127, 2139, 2150, 2162, 2173,
+    2185, 2196, 2208, 2220, 2231, 2243, 2255, 2266, 2278, 2290, 2301, 2313, 2325, 2337, 2348, 2360,
+    2372, 2384, 2396, 2408, 2420, 2432, 2444, 2456, 2468, 2480, 2492, 2504, 2516, 2528, 2540, 2552,
+    2565, 2577, 2589, 2601, 2613, 2626, 2638, 2650, 2663, 2675, 2688, 2700, 2713, 2725, 2738, 2750,
+    2763, 2775, 2788, 2801, 2813, 2826, 2839, 2851, 2864, 2877, 2890, 2903, 2916, 2929, 2942, 2955,
+    2968, 2981, 2994, 3007, 3020, 3033, 3046, 3060, 3073, 3086, 3100, 3113, 3126, 3140, 3153, 3167,
+    3180, 3194, 3207, 3221, 3235, 3248, 3262, 3276, 3290, 3304, 3318, 3331, 3345, 3359, 3374, 3388,
+    3402, 3416, 3430, 3444, 3459, 3473, 3487, 3502, 3516, 3531, 3545, 3560, 3575, 3589, 3604, 3619,
+    3634, 3649, 3664, 3679, 3694, 3709, 3724, 3739, 3754, 3770, 3785, 3800, 3816, 3831, 3847, 3862,
+    3878, 3894, 3910, 3925, 3941, 3957, 3973, 3989, 4005, 4022, 4038, 4054, 4071, 4087, 4104, 4120,
+    4137, 4154, 4170, 4187, 4204, 4221, 4238, 4256, 4273, 4290, 4307, 4325, 4342, 4360, 4378, 4396,
+    4414, 4431, 4450, 4468, 4486, 4504, 4523, 4541, 4560, 4578, 4597, 4616, 4635, 4654, 4673, 4692,
+    4712, 4731, 4751, 4771, 4790, 4810, 4830, 4851, 4871, 4891, 4912, 4932, 4953, 4974, 4995, 5016,
+    5038, 5059, 5080, 5102, 5124, 5146, 5168, 5191, 5213, 5236, 5258, 5281, 5304, 5328, 5351, 5375,
+    5399, 5423, 5447, 5471, 5496, 5520, 5545, 5571, 5596, 5622, 5647, 5673, 5700, 5726, 5753, 5780,
+    5807, 5835, 5863, 5891, 5919, 5948, 5977, 6006, 6035, 6065, 6095, 6126, 6157, 6188, 6219, 6251,
+    6284, 6316, 6350, 6383, 6417, 6452, 6486, 6522, 6558, 6594, 6631, 6668, 6706, 6745, 6784, 6824,
+    6865, 6906, 6948, 6990, 7034, 7078, 7123, 7169, 7216, 7264, 7312, 7362, 7413, 7465, 7519, 7574,
+    7630, 7687, 7746, 7807, 7870, 7934, 8001, 8069, 8141, 8214, 8290, 8370, 8452, 8538, 8628, 8723,
+    8822, 8927, 9038, 9156, 9282, 9418, 9565, 9725, 9902, 10100, 10324, 10584, 10896, 11287, 11820, 12686,
+    14283,
+}};
+
+constexpr Exp2Table kExp2Table = make_exp2_table();
+static_assert(kExp2Table.v[0] == kQ30One, "2^0 = 1");
+
+constexpr LineNoiseTable kLineNoise = make_line_noise();
+static_assert(peaks_fit(kLineNoise), "likelihoods and inverse sigmas fit their formats");
+
+constexpr SrlLines kSrlLines = make_srl_lines();
+static_assert(srl_lines_consistent(kSrlLines), "kSrlLines matches kFieldLines");
 
 }  // namespace turf

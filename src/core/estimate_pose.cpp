@@ -1,0 +1,87 @@
+// The filter's estimate (localization.hpp): weighted means and spreads. The
+// thesis's stop rule (sec. 5.4) reads mean x + sd x.
+#include <cstdint>
+
+#include "bits.hpp"
+#include "fine_trig.hpp"
+#include "turf/localization.hpp"
+#include "turf/numerics.hpp"
+#include "weight_update.hpp"
+
+namespace turf {
+
+namespace {
+
+constexpr int kWeightDrop = 8;  // the weights' low bits left out of the second moments
+
+// round(num / den) for den in (0, 2^32) and |num / den| < 2^31.
+std::int32_t divide(std::int64_t num, std::uint32_t den) noexcept {
+  const std::uint64_t magnitude = num < 0 ? 0 - static_cast<std::uint64_t>(num) : static_cast<std::uint64_t>(num);
+  std::uint32_t q = 0, r = 0;
+  udiv64_32(magnitude, den, &q, &r);
+  if (r >= den - r) ++q;  // half up in magnitude: ties away from zero
+  return num < 0 ? -static_cast<std::int32_t>(q) : static_cast<std::int32_t>(q);
+}
+
+// sqrt(sum w_i d_i^2 / sum w_i) for the weights >> kWeightDrop and the
+// differences d_i (|d| < 2^15): sum < 2^30 * 2^24 * 400 < 2^64.
+std::uint32_t spread(std::uint64_t weighted_squares, std::uint64_t dropped_total) noexcept {
+  if (dropped_total == 0) return 0;
+  std::uint32_t variance = 0;
+  udiv64_32(weighted_squares, static_cast<std::uint32_t>(dropped_total), &variance, nullptr);  // < 2^30
+  return isqrt32(variance);
+}
+
+}  // namespace
+
+Status estimate_pose(const ParticleFilter& filter, PoseEstimate* out) noexcept {
+  if (out == nullptr) return Status::invalid_argument;
+  std::uint64_t total = weight_update::weight_sum(filter);
+  if (total == 0) return Status::domain_error;
+  // Weights summing to 2^32 or more (a caller's own) are read shifted.
+  const int shift = total > 0xFFFFFFFFu ? bits::highest_bit64(total) - 31 : 0;
+  std::int64_t sx = 0, sy = 0, sc = 0, ss = 0;
+  total = 0;
+  for (const Particle& p : filter.particles) {
+    const std::int64_t w = p.weight >> shift;  // < 2^32; |x| <= 2^21: sums < 2^62
+    total += static_cast<std::uint64_t>(w);
+    sx += w * p.pose.x;
+    sy += w * p.pose.y;
+    const SinCos t = fine_trig::sincos(p.pose.theta);
+    sc += w * (t.cos >> 15);  // q15: sums < 2^32 * 2^15 * 400 < 2^56
+    ss += w * (t.sin >> 15);
+  }
+  if (total == 0) return Status::domain_error;
+  PoseEstimate e{};
+  e.mean.x = divide(sx, static_cast<std::uint32_t>(total));
+  e.mean.y = divide(sy, static_cast<std::uint32_t>(total));
+  // The circular mean: atan2 of the sums, brought into int32 together.
+  const std::uint64_t big = (sc < 0 ? 0 - static_cast<std::uint64_t>(sc) : static_cast<std::uint64_t>(sc)) |
+                            (ss < 0 ? 0 - static_cast<std::uint64_t>(ss) : static_cast<std::uint64_t>(ss));
+  const int down = big == 0 ? 0 : (bits::highest_bit64(big) > 29 ? bits::highest_bit64(big) - 29 : 0);
+  if (atan2_angle(static_cast<std::int32_t>(ss >> down), static_cast<std::int32_t>(sc >> down), &e.mean.theta) !=
+      Status::ok) {
+    return Status::domain_error;  // the headings cancel exactly
+  }
+  // Second moments in q2 mm (|d| < 2^15 for |d| < 8 m; clamped beyond) and
+  // 2^-16 turns, over the weights >> 8.
+  std::uint64_t qx = 0, qy = 0, qt = 0, dropped = 0;
+  const auto clamp15 = [](std::int64_t d) { return d > 32767 ? 32767 : d < -32767 ? -32767 : d; };
+  for (const Particle& p : filter.particles) {
+    const std::uint64_t w = (p.weight >> shift) >> kWeightDrop;
+    dropped += w;
+    const std::int64_t dx = clamp15((std::int64_t{p.pose.x} - e.mean.x) >> 2);
+    const std::int64_t dy = clamp15((std::int64_t{p.pose.y} - e.mean.y) >> 2);
+    const std::int64_t dt = (p.pose.theta - e.mean.theta).signed_bam() >> 16;  // wrapped
+    qx += w * static_cast<std::uint64_t>(dx * dx);
+    qy += w * static_cast<std::uint64_t>(dy * dy);
+    qt += w * static_cast<std::uint64_t>(dt * dt);
+  }
+  e.sd_x = static_cast<mm_q4>(spread(qx, dropped) << 2);
+  e.sd_y = static_cast<mm_q4>(spread(qy, dropped) << 2);
+  e.sd_theta_deg_q16 = static_cast<std::int32_t>(spread(qt, dropped) * 360u);  // 2^-16 turn = 360 / 2^16 deg
+  *out = e;
+  return Status::ok;
+}
+
+}  // namespace turf

@@ -1,0 +1,30 @@
+// The particle filter's assumed figures (localization.hpp; the thesis gives
+// none: docs/localization.md says where each comes from) and their ranges.
+#include "turf/localization.hpp"
+
+namespace turf {
+
+constexpr FilterParams kDefaultFilterParams = {
+    6554,              // translation_noise 0.10 (q16): 10 % of the step's length
+    2 * kQ16One,       // rotation_noise: 2 deg a step
+    6554,              // rotation_per_turn 0.10 (q16): 10 % of the step's turn
+    5 * kQ16One,       // landmark bearing sd 5 deg
+    9830,              // landmark distance sd 0.15 (q16): 15 % of the distance
+    20 * kMmOne,       // landmark distance sd at least 20 mm
+    ResetRule::lenser,
+    655,               // Lenser's threshold: 0.01 (q16) of the reading's best likelihood
+    8,                 // draw_attempts
+};
+
+Status check_filter_params(const FilterParams& p) noexcept {
+  const bool ok = p.translation_noise <= kQ16One && p.rotation_noise_deg_q16 >= 0 &&
+                  p.rotation_noise_deg_q16 <= 45 * kQ16One && p.rotation_per_turn <= kQ16One &&
+                  p.landmark_bearing_sd_deg_q16 >= kQ16One && p.landmark_bearing_sd_deg_q16 <= 90 * kQ16One &&
+                  p.landmark_distance_sd > 0 && p.landmark_distance_sd <= kQ16One &&
+                  p.landmark_distance_sd_min >= 20 * kMmOne && p.landmark_distance_sd_min <= 1000 * kMmOne &&
+                  (p.reset == ResetRule::thesis || p.reset == ResetRule::lenser) &&
+                  p.reset_threshold <= kQ16One && p.draw_attempts >= 1 && p.draw_attempts <= 64;
+  return ok ? Status::ok : Status::invalid_argument;
+}
+
+}  // namespace turf

@@ -1,0 +1,43 @@
+// Internal: sin and cos of any Angle from kSinTable (a quarter wave at 512
+// steps), interpolated linearly: |error| < (pi / 1024)^2 / 8 = 1.2e-6 (plus
+// half a q30 unit). About a fifth of sincos_q30's cycles: the particle
+// filter's per-particle rotations (localization.hpp) use it.
+#ifndef TURF_CORE_FINE_TRIG_HPP
+#define TURF_CORE_FINE_TRIG_HPP
+
+#include <cstdint>
+
+#include "turf/angle.hpp"
+#include "turf/fixed.hpp"
+#include "turf/numerics.hpp"
+#include "turf/tables.hpp"
+
+namespace turf {
+namespace fine_trig {
+
+// sin of an angle in [0, 90] deg given as r = bam in [0, 2^30]: 9 bits of
+// table index, the next 16 bits interpolate (the 5 below are dropped).
+inline q30 sin_quarter(std::uint32_t r) noexcept {
+  const std::uint32_t i = r >> 21;
+  if (i >= kSinTableSteps) return kSinTable.v[kSinTableSteps];
+  const q30 a = kSinTable.v[i], b = kSinTable.v[i + 1];
+  const auto f = static_cast<std::int32_t>((r >> 5) & 0xFFFFu);
+  // (b - a) < 2^22 times f < 2^16: the product fits 64 bits and its >> 16 an int32.
+  return a + static_cast<q30>((std::int64_t{b - a} * f) >> 16);
+}
+
+inline SinCos sincos(Angle a) noexcept {
+  const std::uint32_t quadrant = a.bam >> 30, r = a.bam & 0x3FFFFFFFu;
+  const q30 s = sin_quarter(r), c = sin_quarter(0x40000000u - r);  // sin r, cos r
+  switch (quadrant) {
+    case 0: return {s, c};
+    case 1: return {c, -s};
+    case 2: return {-s, -c};
+    default: return {-c, s};
+  }
+}
+
+}  // namespace fine_trig
+}  // namespace turf
+
+#endif  // TURF_CORE_FINE_TRIG_HPP

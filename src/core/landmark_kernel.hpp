@@ -1,0 +1,89 @@
+// Internal: P(landmark reading | pose) (localization.hpp), the distance and
+// the bearing from the pose to kLandmarks[k] against the reading's, each
+// Gaussian (FilterParams: bearing sd; distance sd a share of the predicted
+// distance, with a floor). The thesis gives no model; docs/localization.md.
+#ifndef TURF_CORE_LANDMARK_KERNEL_HPP
+#define TURF_CORE_LANDMARK_KERNEL_HPP
+
+#include <cstdint>
+
+#include "likelihood_kernel.hpp"
+#include "turf/field.hpp"
+#include "turf/localization.hpp"
+#include "turf/numerics.hpp"
+
+namespace turf {
+namespace landmark_kernel {
+
+constexpr std::uint32_t kInvSqrt2Q30 = 759250125u;  // 2^30 / sqrt 2
+
+struct LandmarkContext {
+  mm_q4 x, y;                 // the landmark
+  mm_q4 distance;             // read
+  Angle bearing;              // read
+  uq16 distance_sd;           // share of the predicted distance
+  mm_q4 distance_sd_min;
+  std::uint32_t inv_bearing_q30;  // 1 / (sqrt 2 sigma_b), per 2^-20 turn
+  std::uint32_t peak_numerator;   // 2^47 / (2 pi sigma_b[deg q16]): peak = 16 it / sigma_d[q4]
+  likelihood_q31 best;            // the peak at the read distance
+};
+
+// sigma_d at a distance (mm_q4).
+inline std::uint32_t distance_sd(const LandmarkContext& c, std::uint32_t d) noexcept {
+  const auto s = static_cast<std::uint32_t>((std::uint64_t{d} * c.distance_sd + (1u << 15)) >> 16);
+  return s < static_cast<std::uint32_t>(c.distance_sd_min) ? static_cast<std::uint32_t>(c.distance_sd_min) : s;
+}
+
+// 1 / (2 pi sigma_d sigma_b) as a likelihood_q31, capped at 2^24 - 1 (the
+// format's bound; reached only with both sds at their smallest).
+inline likelihood_q31 peak_at(const LandmarkContext& c, std::uint32_t sigma_d) noexcept {
+  std::uint32_t q = 0;
+  constexpr std::uint32_t kCap = (1u << 24) - 1;
+  if (udiv64_32(std::uint64_t{c.peak_numerator} << 4, sigma_d, &q, nullptr) != Status::ok || q > kCap) return kCap;
+  return q;
+}
+
+inline bool make_context(const LandmarkReading& r, const FilterParams& p, LandmarkContext* c) noexcept {
+  if (r.landmark < 0 || r.landmark >= kLandmarkCount || r.distance <= 0) return false;
+  const Landmark& l = kLandmarks[r.landmark];
+  c->x = static_cast<mm_q4>(round_shift(l.x, kMm16Shift - kMmShift));
+  c->y = static_cast<mm_q4>(round_shift(l.y, kMm16Shift - kMmShift));
+  c->distance = r.distance;
+  c->bearing = r.bearing;
+  c->distance_sd = p.landmark_distance_sd;
+  c->distance_sd_min = p.landmark_distance_sd_min;
+  // sigma_b in 2^-20 turn = deg_q16 * 2^20 / (360 * 2^16) = deg_q16 * 2 / 45.
+  const std::uint64_t sigma_b_u = (std::uint64_t{static_cast<std::uint32_t>(p.landmark_bearing_sd_deg_q16)} * 2 + 22) / 45;
+  c->inv_bearing_q30 = kInvSqrt2Q30 / static_cast<std::uint32_t>(sigma_b_u);  // sigma_b >= 1 deg: 364 units
+  // peak = 2^31 / (2 pi (sigma_d / 16) (deg_q16 / 2^16)) = 16 (2^47 / (2 pi deg_q16)) / sigma_d,
+  // 2 pi ~ 710 / 113; the bracket < 2^29 for sigma_b >= 1 deg.
+  constexpr std::uint64_t kNumerator = (std::uint64_t{1} << 47) * 113 / 710;
+  std::uint32_t numerator = 0;
+  udiv64_32(kNumerator, static_cast<std::uint32_t>(p.landmark_bearing_sd_deg_q16), &numerator, nullptr);
+  c->peak_numerator = numerator;
+  c->best = peak_at(*c, distance_sd(*c, static_cast<std::uint32_t>(r.distance)));
+  return true;
+}
+
+inline likelihood_q31 likelihood_of(const LandmarkContext& c, const Pose& pose) noexcept {
+  const std::int64_t dx = std::int64_t{c.x} - pose.x, dy = std::int64_t{c.y} - pose.y;  // |.| < 2^22
+  const auto d = isqrt64(static_cast<std::uint64_t>(dx * dx + dy * dy));  // mm_q4, truncated
+  Angle direction{};
+  if (atan2_angle(static_cast<std::int32_t>(dy), static_cast<std::int32_t>(dx), &direction) != Status::ok) {
+    return 0;  // on the landmark's axis: no bearing
+  }
+  // bearing - bearing_j = bearing - (direction - theta), wrapped.
+  const std::int32_t db = (c.bearing + pose.theta - direction).signed_bam() >> 12;  // 2^-20 turn
+  std::uint32_t b = 0;
+  if (!likelihood::t_squared(abs_u32(db), c.inv_bearing_q30, &b)) return 0;
+  const std::uint32_t sigma_d = distance_sd(c, d);
+  const std::uint32_t inv_d = kInvSqrt2Q30 / sigma_d;  // sigma_d >= 20 mm: 2^30 / (sqrt 2 * 320) < 2^22
+  std::uint32_t a = 0;
+  if (!likelihood::t_squared(abs_u32(c.distance - static_cast<std::int32_t>(d)), inv_d, &a)) return 0;
+  return likelihood::density(peak_at(c, sigma_d), a, b);
+}
+
+}  // namespace landmark_kernel
+}  // namespace turf
+
+#endif  // TURF_CORE_LANDMARK_KERNEL_HPP

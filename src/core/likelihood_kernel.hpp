@@ -1,0 +1,97 @@
+// Internal: the fixed-point Gaussian of the particle filter's likelihoods
+// (localization.hpp), shared by the wall/line and the landmark readings.
+//
+// A reading's two coordinates enter as t = |difference| / (sqrt 2 sigma),
+// each in q30 (the difference times a table's or a division's 1 / (sqrt 2
+// sigma)); the exponent is e = t_1^2 + t_2^2 and the density peak * exp(-e).
+// A coordinate with t >= 4 (e >= 16, 5.66 sd) contributes 0: exp(-16) is
+// 1.1e-7 of the peak.
+#ifndef TURF_CORE_LIKELIHOOD_KERNEL_HPP
+#define TURF_CORE_LIKELIHOOD_KERNEL_HPP
+
+#include <cstdint>
+
+#include "turf/localization.hpp"
+#include "turf/tables.hpp"
+
+namespace turf {
+namespace likelihood {
+
+constexpr std::uint64_t kTLimitQ30 = std::uint64_t{4} << 30;  // t < 4
+constexpr std::uint32_t kELimitQ16 = 16u << 16;              // e < 16
+constexpr std::uint64_t kLog2eQ30 = 1549082005u;             // log2(e) * 2^30
+
+// exp(-e) in q30 for e in uq16 below 16: exp(-e) = 2^-y, y = e log2(e), from
+// kExp2Table (2^-k/256) interpolated linearly over 16 bits of y's fraction;
+// relative error < 1e-6.
+inline std::uint32_t exp_neg(std::uint32_t e_q16) noexcept {
+  const std::uint64_t y = (e_q16 * kLog2eQ30) >> 22;  // q24, < 23.1 * 2^24
+  const auto n = static_cast<std::uint32_t>(y >> 24);
+  const auto k = static_cast<std::uint32_t>(y >> 16) & (kExp2Steps - 1);
+  const auto g = static_cast<std::uint32_t>(y) & 0xFFFFu;
+  const std::uint32_t a = static_cast<std::uint32_t>(kExp2Table.v[k]);
+  const std::uint32_t b = static_cast<std::uint32_t>(kExp2Table.v[k + 1]);
+  const std::uint32_t v = a - static_cast<std::uint32_t>((std::uint64_t{a - b} * g) >> 16);  // in (2^29, 2^30]
+  return n == 0 ? v : (v + (1u << (n - 1))) >> n;
+}
+
+// The squared t of a difference `d` (>= 0) and its 1 / (sqrt 2 sigma) in q30,
+// in q16; false when t >= 4.
+inline bool t_squared(std::uint32_t d, std::uint32_t inv_q30, std::uint32_t* out_q16) noexcept {
+  const std::uint64_t t = std::uint64_t{d} * inv_q30;  // q30
+  if (t >= kTLimitQ30) return false;
+  const auto t14 = static_cast<std::uint32_t>(t >> 16);  // q14, < 2^16
+  *out_q16 = (t14 * t14) >> 12;                          // q28 to q16, < 2^20
+  return true;
+}
+
+// peak * exp(-(a + b)) for squared t's a, b in q16; 0 when a + b >= 16.
+inline likelihood_q31 density(likelihood_q31 peak, std::uint32_t a_q16, std::uint32_t b_q16) noexcept {
+  const std::uint32_t e = a_q16 + b_q16;  // < 2^21
+  if (e >= kELimitQ16) return 0;
+  return static_cast<likelihood_q31>((std::uint64_t{peak} * exp_neg(e)) >> 30);
+}
+
+// The entry of kLineNoise for a predicted distance lambda_j >= 0 (mm_q4),
+// interpolated linearly between the 16 mm steps (clamped beyond 4096 mm).
+inline std::uint32_t interpolate(std::uint32_t a, std::uint32_t b, std::uint32_t f) noexcept {
+  // a + (b - a) f / 256 in 64 bits: the entries differ by less than 2^24.
+  return static_cast<std::uint32_t>(std::int64_t{a} + ((std::int64_t{b} - std::int64_t{a}) * f >> 8));
+}
+inline LineNoise line_noise_at(mm_q4 lambda_j) noexcept {
+  const auto l = static_cast<std::uint32_t>(lambda_j);
+  const std::uint32_t k = l >> kLineNoiseStepShift;
+  if (k >= kLineNoiseSteps) {
+    const LineNoiseEntry& e = kLineNoise.e[kLineNoiseSteps];
+    return LineNoise{e.inv_lambda_q30, e.inv_zeta_q30, e.peak};
+  }
+  const LineNoiseEntry &a = kLineNoise.e[k], &b = kLineNoise.e[k + 1];
+  const std::uint32_t f = l & ((1u << kLineNoiseStepShift) - 1);
+  return LineNoise{interpolate(a.inv_lambda_q30, b.inv_lambda_q30, f), interpolate(a.inv_zeta_q30, b.inv_zeta_q30, f),
+                   interpolate(a.peak, b.peak, f)};
+}
+
+// sigma_lambda (mm_q4) and sigma_zeta (binary angle units) at a distance,
+// interpolated as line_noise_at: the noise drawn into samples from a reading.
+struct LineSigma {
+  std::int32_t lambda_q4;
+  std::uint32_t zeta_bam;
+};
+inline LineSigma line_sigma_at(mm_q4 lambda) noexcept {
+  const auto l = static_cast<std::uint32_t>(lambda < 0 ? 0 : lambda);
+  const std::uint32_t k = l >> kLineNoiseStepShift;
+  if (k >= kLineNoiseSteps) {
+    const LineNoiseEntry& e = kLineNoise.e[kLineNoiseSteps];
+    return LineSigma{e.sigma_lambda_q4, e.sigma_zeta_bam};
+  }
+  const LineNoiseEntry &a = kLineNoise.e[k], &b = kLineNoise.e[k + 1];
+  const std::uint32_t f = l & ((1u << kLineNoiseStepShift) - 1);
+  return LineSigma{static_cast<std::int32_t>(interpolate(static_cast<std::uint32_t>(a.sigma_lambda_q4),
+                                                         static_cast<std::uint32_t>(b.sigma_lambda_q4), f)),
+                   interpolate(a.sigma_zeta_bam, b.sigma_zeta_bam, f)};
+}
+
+}  // namespace likelihood
+}  // namespace turf
+
+#endif  // TURF_CORE_LIKELIHOOD_KERNEL_HPP

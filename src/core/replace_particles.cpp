@@ -1,0 +1,41 @@
+// Re-placement (thesis sec. 4.2): systematic (low-variance) resampling. With
+// W the weights' sum and C_i the cumulative sums, the k-th new sample is the
+// first particle i with N C_i > r + k W, for one r uniform in [0, W): N
+// equally spaced pointers, all in integers (N C_i < 2^41). A particle of
+// weight w is copied floor or ceil of N w / W times.
+#include <cstdint>
+
+#include "bits.hpp"
+#include "turf/localization.hpp"
+#include "weight_update.hpp"
+
+namespace turf {
+
+Status replace_particles(ParticleFilter* filter, FilterWorkspace* workspace) noexcept {
+  if (filter == nullptr || workspace == nullptr) return Status::invalid_argument;
+  std::uint64_t total = weight_update::weight_sum(*filter);
+  if (total == 0) return Status::domain_error;
+  // A caller's weights may sum to 2^32 or more: then compare them shifted.
+  const int shift = total > 0xFFFFFFFFu ? bits::highest_bit64(total) - 31 : 0;
+  if (shift > 0) {
+    total = 0;
+    for (const Particle& p : filter->particles) total += p.weight >> shift;
+  }
+  const std::uint64_t n = kParticleCount;
+  std::uint64_t pointer = (std::uint64_t{rng_next(&filter->rng)} * total) >> 32;  // r in [0, W)
+  int i = 0;
+  std::uint64_t cumulative = n * (filter->particles[0].weight >> shift);
+  for (int k = 0; k < kParticleCount; ++k, pointer += total) {
+    // pointer < N W = N C_(N-1): the walk stops at a particle (i < N).
+    while (cumulative <= pointer && i + 1 < kParticleCount) cumulative += n * (filter->particles[++i].weight >> shift);
+    workspace->poses[k] = filter->particles[i].pose;
+  }
+  constexpr weight_q31 kEqualWeight = kWeightTotal / kParticleCount;
+  for (int k = 0; k < kParticleCount; ++k) {
+    filter->particles[k].pose = workspace->poses[k];
+    filter->particles[k].weight = kEqualWeight;
+  }
+  return Status::ok;
+}
+
+}  // namespace turf

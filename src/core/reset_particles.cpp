@@ -1,0 +1,76 @@
+// The reset (thesis sec. 4.2; Lenser & Veloso, ICRA 2000): after a weigh, how
+// many samples a reading re-places, and those samples drawn from it.
+#include <cstdint>
+
+#include "turf/localization.hpp"
+#include "turf/numerics.hpp"
+#include "weight_update.hpp"
+
+namespace turf {
+
+namespace {
+
+// The thesis: all when no particle could have made the reading. Lenser: N (1
+// - mean / threshold) when the mean likelihood is below the threshold, a share
+// of the reading's best likelihood (all when no particle could have made it).
+std::int32_t samples_to_replace(const WeighResult& w, const FilterParams& p) noexcept {
+  if (w.nonzero == 0) return kParticleCount;
+  if (p.reset == ResetRule::thesis) return 0;
+  const auto threshold = static_cast<std::uint32_t>((std::uint64_t{w.best} * p.reset_threshold) >> 16);
+  if (w.mean >= threshold) return 0;
+  // N mean / threshold < N: one division (udiv64_32: no 64-bit division on the target).
+  std::uint32_t kept = 0;
+  udiv64_32(std::uint64_t{w.mean} * kParticleCount, threshold, &kept, nullptr);
+  return kParticleCount - static_cast<std::int32_t>(kept);
+}
+
+// Draw `n` samples into the first n particles, each with the mean weight;
+// those whose every draw fell outside the field stay as they were.
+template <typename Draw>
+Status replace_first(std::int32_t n, Draw draw, ParticleFilter* f, std::int32_t* out_replaced) noexcept {
+  const std::uint64_t total = weight_update::weight_sum(*f);  // < 400 * 2^32
+  std::uint32_t mean_weight = kWeightTotal / kParticleCount;
+  if (total != 0) udiv64_32(total, kParticleCount, &mean_weight, nullptr);
+  std::int32_t replaced = 0;
+  for (std::int32_t k = 0; k < n; ++k) {
+    Pose pose{};
+    if (draw(&pose) != Status::ok) continue;
+    f->particles[k].pose = pose;
+    f->particles[k].weight = mean_weight;
+    ++replaced;
+  }
+  f->resets += replaced;
+  if (out_replaced != nullptr) *out_replaced = replaced;
+  return n > 0 && replaced == 0 ? Status::out_of_range : Status::ok;
+}
+
+}  // namespace
+
+Status reset_from_line(const LineReading& reading, const WeighResult& weigh, ParticleFilter* filter,
+                       std::int32_t* out_replaced) noexcept {
+  if (filter == nullptr || reading.lambda < 0 || check_filter_params(filter->params) != Status::ok) {
+    return Status::invalid_argument;
+  }
+  Pose probe{};
+  Rng scratch = filter->rng;  // validate the reading without using the generator
+  if (draw_from_line(reading, 1, &scratch, &probe) == Status::invalid_argument) return Status::invalid_argument;
+  const std::int32_t attempts = filter->params.draw_attempts;
+  return replace_first(samples_to_replace(weigh, filter->params),
+                       [&](Pose* p) { return draw_from_line(reading, attempts, &filter->rng, p); }, filter, out_replaced);
+}
+
+Status reset_from_landmark(const LandmarkReading& reading, const WeighResult& weigh, ParticleFilter* filter,
+                           std::int32_t* out_replaced) noexcept {
+  if (filter == nullptr || check_filter_params(filter->params) != Status::ok) return Status::invalid_argument;
+  Pose probe{};
+  Rng scratch = filter->rng;
+  if (draw_from_landmark(reading, filter->params, 1, &scratch, &probe) == Status::invalid_argument) {
+    return Status::invalid_argument;
+  }
+  const std::int32_t attempts = filter->params.draw_attempts;
+  return replace_first(samples_to_replace(weigh, filter->params),
+                       [&](Pose* p) { return draw_from_landmark(reading, filter->params, attempts, &filter->rng, p); },
+                       filter, out_replaced);
+}
+
+}  // namespace turf

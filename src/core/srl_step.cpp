@@ -1,0 +1,68 @@
+// One step of Sensor Resetting Localization (thesis sec. 4.2): predict, then
+// each reading weighed, normalized, re-placed and reset; then the estimate.
+#include <cstdint>
+
+#include "landmark_kernel.hpp"
+#include "line_kernel.hpp"
+#include "turf/localization.hpp"
+
+namespace turf {
+
+namespace {
+
+bool readings_valid(const StepReadings& r, const FilterParams& params) noexcept {
+  if (r.line_count < 0 || r.line_count > kMaxReadings || r.landmark_count < 0 || r.landmark_count > kMaxReadings) {
+    return false;
+  }
+  for (std::int32_t i = 0; i < r.line_count; ++i) {
+    line_kernel::LineContext c{};
+    if (!line_kernel::make_context(r.lines[i], &c)) return false;
+  }
+  for (std::int32_t i = 0; i < r.landmark_count; ++i) {
+    landmark_kernel::LandmarkContext c{};
+    if (!landmark_kernel::make_context(r.landmarks[i], params, &c)) return false;
+  }
+  return true;
+}
+
+// After a weigh: normalize and re-place unless no particle could have made
+// the reading (then the weights stand and the reset re-places them all).
+void update(const WeighResult& w, ParticleFilter* f, FilterWorkspace* ws) noexcept {
+  if (w.nonzero == 0) return;
+  normalize_weights(f);
+  replace_particles(f, ws);
+}
+
+}  // namespace
+
+Status srl_step(const Odometry& odometry, const StepReadings& readings, ParticleFilter* filter,
+                FilterWorkspace* workspace, StepResult* out) noexcept {
+  if (filter == nullptr || workspace == nullptr || out == nullptr ||
+      check_filter_params(filter->params) != Status::ok || !readings_valid(readings, filter->params)) {
+    return Status::invalid_argument;
+  }
+  const Status predicted = predict(odometry, filter);
+  if (predicted != Status::ok) return predicted;
+  StepResult r{};
+  for (std::int32_t i = 0; i < readings.line_count; ++i) {
+    WeighResult w{};
+    weigh_line(readings.lines[i], filter, workspace, &w);
+    update(w, filter, workspace);
+    std::int32_t replaced = 0;
+    if (reset_from_line(readings.lines[i], w, filter, &replaced) == Status::out_of_range) ++r.rejected;
+    r.replaced += replaced;
+  }
+  for (std::int32_t i = 0; i < readings.landmark_count; ++i) {
+    WeighResult w{};
+    weigh_landmark(readings.landmarks[i], filter, workspace, &w);
+    update(w, filter, workspace);
+    std::int32_t replaced = 0;
+    if (reset_from_landmark(readings.landmarks[i], w, filter, &replaced) == Status::out_of_range) ++r.rejected;
+    r.replaced += replaced;
+  }
+  const Status estimated = estimate_pose(*filter, &r.estimate);
+  *out = r;
+  return estimated;
+}
+
+}  // namespace turf
