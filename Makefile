@@ -194,6 +194,8 @@ cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/c
 	@bench/lines_cycles build/mipsel/cycle_harness build/corpus.pack $(LINES_CORE_STRIDE) $(LINES_REF_STRIDE)
 	@echo "== VR4300 cycles per call of the robot step (build/corpus.pack; bench/robots_cycles)"
 	@bench/robots_cycles build/mipsel/cycle_harness build/corpus.pack $(ROBOTS_STRIDE)
+	@echo "== VR4300 cycles per call of the localization step and its stages (SRL states; bench/srl_cycles)"
+	@bench/srl_cycles build/mipsel/cycle_harness
 
 numerics-table: build/host/turf build/mipsel/cycle_harness build/host/cyclecount
 	@$(call numerics_cycles,--format tsv) > build/numerics-cycles.tsv
@@ -356,6 +358,10 @@ demo: build/host/turf
 	@build/host/turf robots build/demo/robot500.pam --png build/demo/robot500_robots.png
 	@echo "   pictures (centre white, start line yellow, searches green/grey, foot red):"
 	@echo "   build/demo/table51_robots.png build/demo/robot500_robots.png"
+	@echo "== Sensor Resetting Localization, 400 particles, over a 15-step walk with exact wall, line and"
+	@echo "   landmark readings (docs/examples/walk.jsonl; docs/localization.md); the true end pose is"
+	@echo "   x 391.8 mm, y 119.1 mm, theta 45.0 deg"
+	@build/host/turf localize docs/examples/walk.jsonl
 
 clean:
 	rm -rf build

@@ -18,6 +18,7 @@
 #include "corpus_files.hpp"
 #include "reference/numerics_grid.hpp"
 #include "turf/lines.hpp"
+#include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "turf/robots.hpp"
 #include "turf/tables.hpp"
@@ -202,6 +203,45 @@ std::uint64_t digest_robots() {
   return d.h;
 }
 
+// Sensor Resetting Localization over a fixed run: a Gaussian start, 20
+// srl_step calls with fixed odometry and fixed readings of every kind (a
+// wall, a painted line, an unknown line, a landmark; some of them no pose
+// could have made, so that the resets draw samples), every particle and the
+// estimate digested after each step. Integers only: no libm in the inputs.
+std::uint64_t digest_srl() {
+  Digest d;
+  auto f = std::make_unique<ParticleFilter>();
+  auto w = std::make_unique<FilterWorkspace>();
+  const Pose start{-600 * kMmOne, 200 * kMmOne, angle_from_deg(30)};
+  d.add(static_cast<std::uint32_t>(init_gaussian(2024, kDefaultFilterParams, start, 100 * kMmOne, 10 * kQ16One, f.get())));
+  for (std::int32_t step = 0; step < 20; ++step) {
+    const Odometry o{(step % 3 - 1) * 5 * kMmOne, 80 * kMmOne, angle_from_deg(step % 2 == 0 ? 5 : -3)};
+    StepReadings r{};
+    const LineKind kind = step % 3 == 0 ? LineKind::wall : step % 3 == 1 ? LineKind::line : LineKind::unknown;
+    r.lines[r.line_count++] = LineReading{kind, (300 + 25 * step) * kMmOne, angle_from_deg(-60 + 7 * step)};
+    if (step % 4 == 1) r.lines[r.line_count++] = LineReading{LineKind::wall, 700 * kMmOne + step, angle_from_deg(80)};
+    if (step % 2 == 0) {
+      r.landmarks[r.landmark_count++] =
+          LandmarkReading{step % kLandmarkCount, (900 + 40 * step) * kMmOne, angle_from_deg(20 - 4 * step)};
+    }
+    StepResult out{};
+    d.add(static_cast<std::uint32_t>(srl_step(o, r, f.get(), w.get(), &out)));
+    for (const Particle& p : f->particles) {
+      d.add(p.pose.x);
+      d.add(p.pose.y);
+      d.add(p.pose.theta.bam);
+      d.add(p.weight);
+    }
+    const PoseEstimate& e = out.estimate;
+    for (const std::int32_t v : {e.mean.x, e.mean.y, static_cast<std::int32_t>(e.mean.theta.bam), e.sd_x, e.sd_y,
+                                 e.sd_theta_deg_q16, out.replaced, out.rejected, f->resets}) {
+      d.add(v);
+    }
+  }
+  for (const std::uint32_t s : f->rng.s) d.add(s);
+  return d.h;
+}
+
 const Golden kGolden[] = {
     {"sincos_q30", digest_sincos, 0x349031de6cbc5fa4ull},
     {"atan2_angle", digest_atan2, 0x6f581003c23bf1f7ull},
@@ -212,6 +252,7 @@ const Golden kGolden[] = {
     {"kHoughTrig", digest_tables, 0x67ccafcc9e2d799aull},
     {"extract_lines", digest_lines, 0x1930ed3e9b295de4ull},
     {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
+    {"srl", digest_srl, 0xc4c274adfbbd83dcull},
 };
 
 // The corpus frames the extract_lines digest is over.

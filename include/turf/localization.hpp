@@ -115,6 +115,14 @@ struct FilterParams {
   // How many times a sample drawn from a reading may fall outside the field
   // before that sample is given up (kept as it was).
   std::int32_t draw_attempts;  // 8
+  // srl_step re-places after a reading only when the effective sample size
+  // (sum w)^2 / sum w^2 is below this share of kParticleCount: 0.5. 1.0
+  // (65536) re-places after every reading, as the thesis does.
+  uq16 replace_below_ess;
+  // The translation's sd is at least this, even for a step that stands
+  // still (a standing robot's body still sways; without it a cloud that
+  // does not move collapses onto one sample): 2 mm. 0 .. 100 mm.
+  mm_q4 translation_noise_min;
 };
 extern const FilterParams kDefaultFilterParams;
 
@@ -126,6 +134,8 @@ struct ParticleFilter {
 };
 
 // Scratch of the steps that need it (weigh, re-place): the caller owns it.
+// Its contents between steps mean nothing (weigh_line also keeps per-particle
+// terms in `poses` while it runs).
 struct FilterWorkspace {
   likelihood_q31 likelihood[kParticleCount];
   Pose poses[kParticleCount];
@@ -164,9 +174,9 @@ struct Odometry {
 };
 
 // The spread of one step's gait noise (FilterParams): the translation's sd
-// s_t = round(translation_noise * |(dx, dy)|) (mm_q4; |.| by isqrt64,
-// truncated) and the rotation's sd s_r = rotation_noise + round(
-// rotation_per_turn * |dtheta|) (binary angle units).
+// s_t = max(round(translation_noise * |(dx, dy)|), translation_noise_min)
+// (mm_q4; |.| by isqrt64, truncated) and the rotation's sd s_r =
+// rotation_noise + round(rotation_per_turn * |dtheta|) (binary angle units).
 struct StepSpread {
   mm_q4 translation_sd;
   std::uint32_t rotation_sd_bam;
@@ -184,8 +194,11 @@ struct StepNoise {
 //   dtheta' = dtheta + round(n_theta s_r / 4096),
 // x' = x + round(dx' sin theta + dy' cos theta), y' = y + round(-dx' cos
 // theta + dy' sin theta), theta' = theta + dtheta' (sin and cos of theta from
-// kSinTable, interpolated: docs/localization.md bounds the error). Public so
-// that a test and the reference can move one particle with known noise.
+// kSinTable, interpolated: docs/localization.md bounds the error), x' and y'
+// clamped to +-kPoseLimit. Public so that a test and the reference can move
+// one particle with known noise. Any input is taken: a position beyond
+// kPoseLimit starts at it, the odometry is clamped to predict's +-1000 mm,
+// the deviates to +-3.5 sd (14336, gauss_q12's range), s_t to [0, 2^16).
 Pose move_particle(Pose pose, const Odometry& odometry, const StepNoise& noise, const StepSpread& spread) noexcept;
 
 // Every particle moved by `odometry` with noise from the filter's generator
@@ -212,9 +225,9 @@ struct LandmarkReading {
 };
 
 // The noise model of eq. 4.3.12-4.3.13 at a predicted distance lambda_j,
-// from the table kLineNoise (every 16 mm up to 4080 mm, interpolated
+// from the table kLineNoise (every 16 mm from 0 to 4096 mm, interpolated
 // linearly; clamped beyond): 1 / (sqrt 2 sigma_lambda) per q4 mm in q30,
-// 1 / (sqrt 2 sigma_zeta) per 2^-24 turn in q30, and 1 / (2 pi sigma_lambda
+// 1 / (sqrt 2 sigma_zeta) per 2^-20 turn in q30, and 1 / (2 pi sigma_lambda
 // sigma_zeta) as a likelihood_q31.
 struct LineNoise {
   std::uint32_t inv_lambda_q30;
@@ -264,9 +277,23 @@ Status normalize_weights(ParticleFilter* filter) noexcept;
 // Systematic (low-variance) resampling: kParticleCount equally spaced
 // pointers into the cumulative weights, from one random offset; samples of
 // near-zero weight are dropped, heavy ones copied as often as their weight
-// says. The new samples have equal weights. domain_error when the weights sum
-// to 0 (nothing changed).
+// says. Exactly: with W the weights' sum and C_i the cumulative sums (both
+// of the weights shifted right until W < 2^32, if it is not), r = floor(u W /
+// 2^32) for one generator output u, the k-th new sample is a copy of the
+// first particle i with N C_i > r + k W. The new samples are in the order of
+// their parents and have equal weights. domain_error when the weights sum to
+// 0 (nothing changed).
 Status replace_particles(ParticleFilter* filter, FilterWorkspace* workspace) noexcept;
+
+// (sum w)^2 / sum w^2 of the weights shifted right by 16 (those below 2^16,
+// 1/32768 of a normalized sum, count as 0), floor; 0 when they are all 0.
+// Between 1 (one sample carries everything) and kParticleCount (equal weights).
+std::int32_t effective_sample_size(const ParticleFilter& filter) noexcept;
+
+// srl_step's re-placement rule: true when the effective sample size is below
+// params.replace_below_ess of kParticleCount, or always when that share is 1.0
+// (the thesis's rule).
+bool needs_replacement(const ParticleFilter& filter) noexcept;
 
 // ------------------------------------------------------------------ drawing from a reading
 
@@ -279,18 +306,21 @@ Status replace_particles(ParticleFilter* filter, FilterWorkspace* workspace) noe
 Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rng, Pose* out) noexcept;
 
 // One pose consistent with a landmark reading: on the circle of the read
-// distance (with its noise) around the landmark, at a uniform angle, heading
-// so that the bearing is read. Statuses as draw_from_line.
+// distance (with its noise) around the landmark, at an angle uniform over the
+// half circle towards the field (the landmarks stand beyond the touch lines),
+// heading so that the bearing (with its noise) is read. Statuses as draw_from_line.
 Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& params, std::int32_t attempts,
                           Rng* rng, Pose* out) noexcept;
 
-// The reset after a weigh (sec. 4.2): by params.reset, the number of samples
-// to re-place (ResetRule::thesis: all when weigh found no particle with a
-// likelihood; lenser: N (1 - mean / threshold) when mean < threshold, with
-// threshold = reset_threshold * best), then that many samples (the first
-// ones: after re-placing they are in random order) drawn from the reading.
-// Weights are equal afterwards if any sample was re-placed. out_replaced
-// (may be null) gets the number actually re-placed.
+// The reset after a weigh (sec. 4.2): by params.reset, the number n of
+// samples to re-place (ResetRule::thesis: all when weigh found no particle
+// with a likelihood; lenser: N - floor(N mean / threshold) when mean <
+// threshold, with threshold = floor(best * reset_threshold / 2^16)), then
+// that many samples drawn from the reading, each with the mean weight, in
+// the slots (s + floor(k N / n)) mod N, k = 0 .. n-1, for one s =
+// rng_below(N) drawn first: spread evenly over the particles (which
+// re-placement leaves in their parents' order) from a random start.
+// out_replaced (may be null) gets the number actually re-placed.
 Status reset_from_line(const LineReading& reading, const WeighResult& weigh, ParticleFilter* filter,
                        std::int32_t* out_replaced) noexcept;
 Status reset_from_landmark(const LandmarkReading& reading, const WeighResult& weigh, ParticleFilter* filter,
@@ -321,13 +351,15 @@ struct StepReadings {
   LandmarkReading landmarks[kMaxReadings];
 };
 
-// predict, then for each reading (lines first, then landmarks) weigh,
-// normalize and re-place (unless no particle could have made the reading),
-// and reset; then estimate. Readings or odometry out of range make the step
+// predict, then for each reading (lines first, then landmarks) weigh, and
+// unless no particle could have made the reading normalize, and re-place if
+// the effective sample size is below replace_below_ess; then reset; then
+// estimate. Readings or odometry out of range make the step
 // fail (invalid_argument) before anything changes. A reading whose reset
 // asked for samples but could draw none inside the field (e.g. lambda =
 // 100 m: then no particle could have made it either, and nothing changes)
-// is counted in `rejected`.
+// is counted in `rejected`. The estimate's domain_error (weights summing to 0
+// or headings cancelling exactly, never seen) comes after the step was taken.
 struct StepResult {
   PoseEstimate estimate;
   std::int32_t replaced;  // samples re-placed from readings in this step

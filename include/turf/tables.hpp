@@ -78,6 +78,19 @@ struct LineNoiseTable {
   LineNoiseEntry e[kLineNoiseSteps + 1];
 };
 extern const LineNoiseTable kLineNoise;
+// Over kLineNoise's interval k (from entry k to k + 1; the last: beyond it),
+// the least |lambda - lambda_j| (1/16 mm) and |zeta - zeta_j| (2^-20 turn)
+// whose t is 4 or more whatever the interpolated sigma: ceil(2^32 / the
+// interval's smaller 1 / (sqrt 2 sigma)). The line kernel drops a candidate
+// at either reach before it interpolates anything.
+struct LineReach {
+  std::uint32_t lambda_q4;
+  std::uint32_t zeta;
+};
+struct LineReachTable {
+  LineReach r[kLineNoiseSteps + 1];
+};
+extern const LineReachTable kLineReach;
 
 // The field's eleven lines as the SRL weighs them (kFieldLines): line j is
 // u_p(x, y) = rho_j with u_p = y cos(kappa) - x sin(kappa) for one of the

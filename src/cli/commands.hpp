@@ -15,6 +15,7 @@ int lines_command(int argc, char** argv);
 int robots_command(int argc, char** argv);
 int lines_experiment_command(int argc, char** argv);
 int robots_experiment_command(int argc, char** argv);
+int localize_command(int argc, char** argv);
 
 }  // namespace cli
 }  // namespace turf

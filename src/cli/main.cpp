@@ -27,6 +27,8 @@ const Command kCommands[] = {
      "the thesis's wall/line experiments on a corpus: exp1|exp2|table51 --corpus DIR (--help)"},
     {"robots-experiment", turf::cli::robots_experiment_command,
      "the thesis's robot-distance experiment on a corpus: --corpus DIR [--foot pixel|edge] (--help)"},
+    {"localize", turf::cli::localize_command,
+     "Sensor Resetting Localization over a log of steps, a JSON line each: LOG.jsonl [--seed S] (--help)"},
 };
 
 int usage(std::FILE* out) {

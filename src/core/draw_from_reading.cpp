@@ -67,8 +67,12 @@ Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& pa
   const std::int64_t sigma_d = landmark_kernel::distance_sd(c, static_cast<std::uint32_t>(reading.distance));
   const std::int64_t sigma_b = angle_from_deg_q16(params.landmark_bearing_sd_deg_q16).bam;
   for (std::int32_t a = 0; a < attempts; ++a) {
-    // The draws: the direction from the landmark, the noise of the distance, of the bearing.
-    const Angle from_landmark{rng_next(rng)};
+    // The draws: the direction from the landmark, the noise of the distance,
+    // of the bearing. Every landmark stands beyond a touch line: the
+    // direction is uniform over the half circle towards the field (the other
+    // half is never inside it).
+    const Angle toward_field = c.y > 0 ? -kAngleQuarterTurn : kAngleQuarterTurn;
+    const Angle from_landmark = toward_field - kAngleQuarterTurn + Angle{rng_next(rng) >> 1};
     std::int64_t d = reading.distance + scaled(gauss_q12(rng), sigma_d);
     if (d < 0) d = 0;
     if (d > kPoseLimit) d = kPoseLimit;

@@ -24,7 +24,7 @@ std::int32_t divide(std::int64_t num, std::uint32_t den) noexcept {
 }
 
 // sqrt(sum w_i d_i^2 / sum w_i) for the weights >> kWeightDrop and the
-// differences d_i (|d| < 2^15): sum < 2^30 * 2^24 * 400 < 2^64.
+// differences d_i (|d| < 2^15): sum < 2^30 * 2^23 * 400 < 2^64.
 std::uint32_t spread(std::uint64_t weighted_squares, std::uint64_t dropped_total) noexcept {
   if (dropped_total == 0) return 0;
   std::uint32_t variance = 0;
@@ -38,18 +38,20 @@ Status estimate_pose(const ParticleFilter& filter, PoseEstimate* out) noexcept {
   if (out == nullptr) return Status::invalid_argument;
   std::uint64_t total = weight_update::weight_sum(filter);
   if (total == 0) return Status::domain_error;
-  // Weights summing to 2^32 or more (a caller's own) are read shifted.
-  const int shift = total > 0xFFFFFFFFu ? bits::highest_bit64(total) - 31 : 0;
+  // The weights are read shifted so that they sum below 2^31 (the filter's
+  // own steps keep the sum at most 2^31): each fits an int32 and every
+  // product below is one MULT.
+  const int shift = total >= kWeightTotal ? bits::highest_bit64(total) - 30 : 0;
   std::int64_t sx = 0, sy = 0, sc = 0, ss = 0;
   total = 0;
   for (const Particle& p : filter.particles) {
-    const std::int64_t w = p.weight >> shift;  // < 2^32; |x| <= 2^21: sums < 2^62
-    total += static_cast<std::uint64_t>(w);
-    sx += w * p.pose.x;
-    sy += w * p.pose.y;
+    const auto w = static_cast<std::int32_t>(p.weight >> shift);  // |x| <= 2^21: sums < 2^52
+    total += static_cast<std::uint32_t>(w);
+    sx += std::int64_t{w} * p.pose.x;
+    sy += std::int64_t{w} * p.pose.y;
     const SinCos t = fine_trig::sincos(p.pose.theta);
-    sc += w * (t.cos >> 15);  // q15: sums < 2^32 * 2^15 * 400 < 2^56
-    ss += w * (t.sin >> 15);
+    sc += std::int64_t{w} * (t.cos >> 15);  // q15: sums < 2^31 * 2^15
+    ss += std::int64_t{w} * (t.sin >> 15);
   }
   if (total == 0) return Status::domain_error;
   PoseEstimate e{};
@@ -66,16 +68,18 @@ Status estimate_pose(const ParticleFilter& filter, PoseEstimate* out) noexcept {
   // Second moments in q2 mm (|d| < 2^15 for |d| < 8 m; clamped beyond) and
   // 2^-16 turns, over the weights >> 8.
   std::uint64_t qx = 0, qy = 0, qt = 0, dropped = 0;
-  const auto clamp15 = [](std::int64_t d) { return d > 32767 ? 32767 : d < -32767 ? -32767 : d; };
+  const auto clamp15 = [](std::int64_t d) {
+    return static_cast<std::int32_t>(d > 32767 ? 32767 : d < -32767 ? -32767 : d);
+  };
   for (const Particle& p : filter.particles) {
-    const std::uint64_t w = (p.weight >> shift) >> kWeightDrop;
+    const std::uint32_t w = (p.weight >> shift) >> kWeightDrop;  // < 2^23
     dropped += w;
-    const std::int64_t dx = clamp15((std::int64_t{p.pose.x} - e.mean.x) >> 2);
-    const std::int64_t dy = clamp15((std::int64_t{p.pose.y} - e.mean.y) >> 2);
-    const std::int64_t dt = (p.pose.theta - e.mean.theta).signed_bam() >> 16;  // wrapped
-    qx += w * static_cast<std::uint64_t>(dx * dx);
-    qy += w * static_cast<std::uint64_t>(dy * dy);
-    qt += w * static_cast<std::uint64_t>(dt * dt);
+    const std::int32_t dx = clamp15((std::int64_t{p.pose.x} - e.mean.x) >> 2);
+    const std::int32_t dy = clamp15((std::int64_t{p.pose.y} - e.mean.y) >> 2);
+    const std::int32_t dt = (p.pose.theta - e.mean.theta).signed_bam() >> 16;  // wrapped
+    qx += std::uint64_t{w} * static_cast<std::uint32_t>(dx * dx);  // squares < 2^30: one MULTU each
+    qy += std::uint64_t{w} * static_cast<std::uint32_t>(dy * dy);
+    qt += std::uint64_t{w} * static_cast<std::uint32_t>(dt * dt);
   }
   e.sd_x = static_cast<mm_q4>(spread(qx, dropped) << 2);
   e.sd_y = static_cast<mm_q4>(spread(qy, dropped) << 2);

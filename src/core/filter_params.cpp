@@ -14,6 +14,8 @@ constexpr FilterParams kDefaultFilterParams = {
     ResetRule::lenser,
     655,               // Lenser's threshold: 0.01 (q16) of the reading's best likelihood
     8,                 // draw_attempts
+    32768,             // replace_below_ess 0.5 (q16): re-place when fewer than 200 samples carry the weight
+    2 * kMmOne,        // translation_noise_min: 2 mm
 };
 
 Status check_filter_params(const FilterParams& p) noexcept {
@@ -23,7 +25,9 @@ Status check_filter_params(const FilterParams& p) noexcept {
                   p.landmark_distance_sd > 0 && p.landmark_distance_sd <= kQ16One &&
                   p.landmark_distance_sd_min >= 20 * kMmOne && p.landmark_distance_sd_min <= 1000 * kMmOne &&
                   (p.reset == ResetRule::thesis || p.reset == ResetRule::lenser) &&
-                  p.reset_threshold <= kQ16One && p.draw_attempts >= 1 && p.draw_attempts <= 64;
+                  p.reset_threshold <= kQ16One && p.draw_attempts >= 1 && p.draw_attempts <= 64 &&
+                  p.replace_below_ess > 0 && p.replace_below_ess <= kQ16One && p.translation_noise_min >= 0 &&
+                  p.translation_noise_min <= 100 * kMmOne;
   return ok ? Status::ok : Status::invalid_argument;
 }
 

@@ -21,9 +21,10 @@ inline q30 sin_quarter(std::uint32_t r) noexcept {
   const std::uint32_t i = r >> 21;
   if (i >= kSinTableSteps) return kSinTable.v[kSinTableSteps];
   const q30 a = kSinTable.v[i], b = kSinTable.v[i + 1];
-  const auto f = static_cast<std::int32_t>((r >> 5) & 0xFFFFu);
-  // (b - a) < 2^22 times f < 2^16: the product fits 64 bits and its >> 16 an int32.
-  return a + static_cast<q30>((std::int64_t{b - a} * f) >> 16);
+  const std::uint32_t f = (r >> 5) & 0xFFFFu;
+  // 0 <= b - a < 2^22 (sin rises over the quarter) times f < 2^16: one MULTU,
+  // and the product's >> 16 fits an int32.
+  return a + static_cast<q30>((std::uint64_t{static_cast<std::uint32_t>(b - a)} * f) >> 16);
 }
 
 inline SinCos sincos(Angle a) noexcept {

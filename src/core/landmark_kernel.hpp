@@ -24,7 +24,7 @@ struct LandmarkContext {
   uq16 distance_sd;           // share of the predicted distance
   mm_q4 distance_sd_min;
   std::uint32_t inv_bearing_q30;  // 1 / (sqrt 2 sigma_b), per 2^-20 turn
-  std::uint32_t peak_numerator;   // 2^47 / (2 pi sigma_b[deg q16]): peak = 16 it / sigma_d[q4]
+  std::uint32_t peak_per_inv;     // the peak over 1 / (sqrt 2 sigma_d), q28 (see distance_noise)
   likelihood_q31 best;            // the peak at the read distance
 };
 
@@ -34,13 +34,20 @@ inline std::uint32_t distance_sd(const LandmarkContext& c, std::uint32_t d) noex
   return s < static_cast<std::uint32_t>(c.distance_sd_min) ? static_cast<std::uint32_t>(c.distance_sd_min) : s;
 }
 
-// 1 / (2 pi sigma_d sigma_b) as a likelihood_q31, capped at 2^24 - 1 (the
-// format's bound; reached only with both sds at their smallest).
-inline likelihood_q31 peak_at(const LandmarkContext& c, std::uint32_t sigma_d) noexcept {
-  std::uint32_t q = 0;
+// At a distance: 1 / (sqrt 2 sigma_d) per 1/16 mm in q30 (one division:
+// sigma_d >= 20 mm, so it is < 2^22) and the peak 1 / (2 pi sigma_d sigma_b)
+// as a likelihood_q31 from it by one multiply (relative error below 2^-21,
+// the division's truncation), capped at 2^24 - 1 (the format's bound;
+// reached only with both sds at their smallest).
+struct DistanceNoise {
+  std::uint32_t inv_q30;
+  likelihood_q31 peak;
+};
+inline DistanceNoise distance_noise(const LandmarkContext& c, std::uint32_t d) noexcept {
+  const std::uint32_t inv = kInvSqrt2Q30 / distance_sd(c, d);
+  const std::uint64_t peak = (std::uint64_t{c.peak_per_inv} * inv) >> 28;  // < 2^32 * 2^22 / 2^28
   constexpr std::uint32_t kCap = (1u << 24) - 1;
-  if (udiv64_32(std::uint64_t{c.peak_numerator} << 4, sigma_d, &q, nullptr) != Status::ok || q > kCap) return kCap;
-  return q;
+  return DistanceNoise{inv, peak > kCap ? kCap : static_cast<likelihood_q31>(peak)};
 }
 
 inline bool make_context(const LandmarkReading& r, const FilterParams& p, LandmarkContext* c) noexcept {
@@ -55,19 +62,22 @@ inline bool make_context(const LandmarkReading& r, const FilterParams& p, Landma
   // sigma_b in 2^-20 turn = deg_q16 * 2^20 / (360 * 2^16) = deg_q16 * 2 / 45.
   const std::uint64_t sigma_b_u = (std::uint64_t{static_cast<std::uint32_t>(p.landmark_bearing_sd_deg_q16)} * 2 + 22) / 45;
   c->inv_bearing_q30 = kInvSqrt2Q30 / static_cast<std::uint32_t>(sigma_b_u);  // sigma_b >= 1 deg: 364 units
-  // peak = 2^31 / (2 pi (sigma_d / 16) (deg_q16 / 2^16)) = 16 (2^47 / (2 pi deg_q16)) / sigma_d,
-  // 2 pi ~ 710 / 113; the bracket < 2^29 for sigma_b >= 1 deg.
+  // peak = 2^31 / (2 pi (sigma_d / 16) (deg_q16 / 2^16)) = 16 (2^47 / (2 pi deg_q16)) / sigma_d
+  // (2 pi ~ 710 / 113) and 1 / (sqrt 2 sigma_d) = K / sigma_d with K = 2^30 / sqrt 2, so
+  // peak = inv * 16 (2^47 / (2 pi deg_q16)) / K: that factor in q28, below 2^32 for sigma_b >= 1 deg.
   constexpr std::uint64_t kNumerator = (std::uint64_t{1} << 47) * 113 / 710;
-  std::uint32_t numerator = 0;
+  std::uint32_t numerator = 0;  // 2^47 / (2 pi deg_q16) < 2^29
   udiv64_32(kNumerator, static_cast<std::uint32_t>(p.landmark_bearing_sd_deg_q16), &numerator, nullptr);
-  c->peak_numerator = numerator;
-  c->best = peak_at(*c, distance_sd(*c, static_cast<std::uint32_t>(r.distance)));
+  std::uint32_t per_inv = 0;
+  udiv64_32((std::uint64_t{numerator} << 32) + kInvSqrt2Q30 / 2, kInvSqrt2Q30, &per_inv, nullptr);  // 16 N 2^28 / K
+  c->peak_per_inv = per_inv;
+  c->best = distance_noise(*c, static_cast<std::uint32_t>(r.distance)).peak;
   return true;
 }
 
 inline likelihood_q31 likelihood_of(const LandmarkContext& c, const Pose& pose) noexcept {
+  // The bearing first: it rejects most of a spread cloud before the square root.
   const std::int64_t dx = std::int64_t{c.x} - pose.x, dy = std::int64_t{c.y} - pose.y;  // |.| < 2^22
-  const auto d = isqrt64(static_cast<std::uint64_t>(dx * dx + dy * dy));  // mm_q4, truncated
   Angle direction{};
   if (atan2_angle(static_cast<std::int32_t>(dy), static_cast<std::int32_t>(dx), &direction) != Status::ok) {
     return 0;  // on the landmark's axis: no bearing
@@ -76,11 +86,11 @@ inline likelihood_q31 likelihood_of(const LandmarkContext& c, const Pose& pose) 
   const std::int32_t db = (c.bearing + pose.theta - direction).signed_bam() >> 12;  // 2^-20 turn
   std::uint32_t b = 0;
   if (!likelihood::t_squared(abs_u32(db), c.inv_bearing_q30, &b)) return 0;
-  const std::uint32_t sigma_d = distance_sd(c, d);
-  const std::uint32_t inv_d = kInvSqrt2Q30 / sigma_d;  // sigma_d >= 20 mm: 2^30 / (sqrt 2 * 320) < 2^22
+  const auto d = isqrt64(static_cast<std::uint64_t>(dx * dx + dy * dy));  // mm_q4, truncated
+  const DistanceNoise noise = distance_noise(c, d);
   std::uint32_t a = 0;
-  if (!likelihood::t_squared(abs_u32(c.distance - static_cast<std::int32_t>(d)), inv_d, &a)) return 0;
-  return likelihood::density(peak_at(c, sigma_d), a, b);
+  if (!likelihood::t_squared(abs_u32(c.distance - static_cast<std::int32_t>(d)), noise.inv_q30, &a)) return 0;
+  return likelihood::density(noise.peak, a, b);
 }
 
 }  // namespace landmark_kernel

@@ -55,20 +55,28 @@ inline likelihood_q31 density(likelihood_q31 peak, std::uint32_t a_q16, std::uin
 // The entry of kLineNoise for a predicted distance lambda_j >= 0 (mm_q4),
 // interpolated linearly between the 16 mm steps (clamped beyond 4096 mm).
 inline std::uint32_t interpolate(std::uint32_t a, std::uint32_t b, std::uint32_t f) noexcept {
-  // a + (b - a) f / 256 in 64 bits: the entries differ by less than 2^24.
-  return static_cast<std::uint32_t>(std::int64_t{a} + ((std::int64_t{b} - std::int64_t{a}) * f >> 8));
+  // a + floor((b - a) f / 256): adjacent entries differ by less than 2^23
+  // (tables.cpp), so with f < 256 the product fits an int32.
+  const auto step = static_cast<std::int32_t>(b - a);
+  return a + static_cast<std::uint32_t>((step * static_cast<std::int32_t>(f)) >> 8);
 }
-inline LineNoise line_noise_at(mm_q4 lambda_j) noexcept {
+// The table interval of lambda_j >= 0 and the position in it (f < 256), or
+// the clamped last entry (f = 0, both ends the same).
+struct NoiseSpan {
+  const LineNoiseEntry* a;
+  const LineNoiseEntry* b;
+  std::uint32_t f;
+};
+inline NoiseSpan noise_span(mm_q4 lambda_j) noexcept {
   const auto l = static_cast<std::uint32_t>(lambda_j);
   const std::uint32_t k = l >> kLineNoiseStepShift;
-  if (k >= kLineNoiseSteps) {
-    const LineNoiseEntry& e = kLineNoise.e[kLineNoiseSteps];
-    return LineNoise{e.inv_lambda_q30, e.inv_zeta_q30, e.peak};
-  }
-  const LineNoiseEntry &a = kLineNoise.e[k], &b = kLineNoise.e[k + 1];
-  const std::uint32_t f = l & ((1u << kLineNoiseStepShift) - 1);
-  return LineNoise{interpolate(a.inv_lambda_q30, b.inv_lambda_q30, f), interpolate(a.inv_zeta_q30, b.inv_zeta_q30, f),
-                   interpolate(a.peak, b.peak, f)};
+  if (k >= kLineNoiseSteps) return NoiseSpan{&kLineNoise.e[kLineNoiseSteps], &kLineNoise.e[kLineNoiseSteps], 0};
+  return NoiseSpan{&kLineNoise.e[k], &kLineNoise.e[k + 1], l & ((1u << kLineNoiseStepShift) - 1)};
+}
+inline LineNoise line_noise_at(mm_q4 lambda_j) noexcept {
+  const NoiseSpan n = noise_span(lambda_j);
+  return LineNoise{interpolate(n.a->inv_lambda_q30, n.b->inv_lambda_q30, n.f),
+                   interpolate(n.a->inv_zeta_q30, n.b->inv_zeta_q30, n.f), interpolate(n.a->peak, n.b->peak, n.f)};
 }
 
 // sigma_lambda (mm_q4) and sigma_zeta (binary angle units) at a distance,
@@ -78,17 +86,10 @@ struct LineSigma {
   std::uint32_t zeta_bam;
 };
 inline LineSigma line_sigma_at(mm_q4 lambda) noexcept {
-  const auto l = static_cast<std::uint32_t>(lambda < 0 ? 0 : lambda);
-  const std::uint32_t k = l >> kLineNoiseStepShift;
-  if (k >= kLineNoiseSteps) {
-    const LineNoiseEntry& e = kLineNoise.e[kLineNoiseSteps];
-    return LineSigma{e.sigma_lambda_q4, e.sigma_zeta_bam};
-  }
-  const LineNoiseEntry &a = kLineNoise.e[k], &b = kLineNoise.e[k + 1];
-  const std::uint32_t f = l & ((1u << kLineNoiseStepShift) - 1);
-  return LineSigma{static_cast<std::int32_t>(interpolate(static_cast<std::uint32_t>(a.sigma_lambda_q4),
-                                                         static_cast<std::uint32_t>(b.sigma_lambda_q4), f)),
-                   interpolate(a.sigma_zeta_bam, b.sigma_zeta_bam, f)};
+  const NoiseSpan n = noise_span(lambda < 0 ? 0 : lambda);
+  return LineSigma{static_cast<std::int32_t>(interpolate(static_cast<std::uint32_t>(n.a->sigma_lambda_q4),
+                                                         static_cast<std::uint32_t>(n.b->sigma_lambda_q4), n.f)),
+                   interpolate(n.a->sigma_zeta_bam, n.b->sigma_zeta_bam, n.f)};
 }
 
 }  // namespace likelihood

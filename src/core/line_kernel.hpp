@@ -7,8 +7,9 @@
 // foot of the perpendicular in the field's direction kappa +- 90 deg (+ where
 // s >= 0: the thesis's "r > 0" for lambda = 0), so zeta_j = that direction -
 // theta (eq. 4.3.10 without its atan2: the same angle). Only the candidates
-// within the context's lambda window (where sigma_lambda can make the
-// exponent < 16) and zeta window go on to the Gaussian.
+// within their distance's reaches (where the sigmas can make the exponent
+// < 16) go on to the Gaussian; a reading that no distance can reach gives 0
+// at once.
 #ifndef TURF_CORE_LINE_KERNEL_HPP
 #define TURF_CORE_LINE_KERNEL_HPP
 
@@ -29,8 +30,7 @@ struct LineContext {
   std::uint32_t mixture_q32;    // floor(2^32 / count)
   mm_q4 lambda;
   Angle zeta;
-  mm_q4 window_lo, window_hi;   // lambda_j outside [lo, hi]: exponent >= 16
-  std::uint32_t zeta_window;    // |zeta - zeta_j| in 2^-20 turn at or beyond it: exponent >= 16
+  bool reachable;               // some lambda_j is within reach (kLineReach) of lambda
   likelihood_q31 best;          // peak(lambda) / count
 };
 
@@ -44,6 +44,12 @@ inline bool candidates(LineKind kind, std::int32_t* first, std::int32_t* count) 
 }
 
 // false for an invalid reading (a kind with no name, lambda < 0).
+inline bool valid(const LineReading& r) noexcept {
+  std::int32_t first = 0, count = 0;
+  return r.lambda >= 0 && candidates(r.kind, &first, &count);
+}
+
+// false for an invalid reading.
 inline bool make_context(const LineReading& r, LineContext* c) noexcept {
   if (r.lambda < 0 || !candidates(r.kind, &c->first, &c->count)) return false;
   c->mixture_q32 = static_cast<std::uint32_t>((std::uint64_t{1} << 32) / static_cast<std::uint32_t>(c->count));
@@ -51,64 +57,84 @@ inline bool make_context(const LineReading& r, LineContext* c) noexcept {
   c->zeta = r.zeta;
   c->best = static_cast<likelihood_q31>(
       (std::uint64_t{likelihood::line_noise_at(r.lambda).peak} * c->mixture_q32) >> 32);
-  // The lambda window: every table interval [16 k, 16 (k + 1)) mm (and the
-  // clamped one beyond) that a lambda_j with t_lambda < 4 could lie in, with
-  // the interval's smaller 1 / (sqrt 2 sigma) (sigma is convex: largest at an end).
-  c->window_lo = 1;
-  c->window_hi = 0;
-  std::uint32_t inv_zeta_min = 0xFFFFFFFFu;
-  for (int k = 0; k <= kLineNoiseSteps; ++k) {
+  // Some table interval [16 k, 16 (k + 1)) mm (or the clamped one beyond)
+  // within its reach of lambda: else no candidate can make the exponent < 16.
+  c->reachable = false;
+  for (int k = 0; k <= kLineNoiseSteps && !c->reachable; ++k) {
     const std::int64_t lo = std::int64_t{k} << kLineNoiseStepShift;
     const std::int64_t hi = k < kLineNoiseSteps ? lo + (1 << kLineNoiseStepShift) : std::int64_t{0x7FFFFFFF};
-    const LineNoiseEntry& a = kLineNoise.e[k];
-    const LineNoiseEntry& b = kLineNoise.e[k < kLineNoiseSteps ? k + 1 : k];
-    const std::uint32_t inv = a.inv_lambda_q30 < b.inv_lambda_q30 ? a.inv_lambda_q30 : b.inv_lambda_q30;
     const std::int64_t gap = r.lambda < lo ? lo - r.lambda : r.lambda > hi ? r.lambda - hi : 0;
-    if (static_cast<std::uint64_t>(gap) * inv >= likelihood::kTLimitQ30) continue;
-    if (c->window_lo > c->window_hi) c->window_lo = static_cast<mm_q4>(lo);
-    c->window_hi = static_cast<mm_q4>(hi);
-    inv_zeta_min = b.inv_zeta_q30 < inv_zeta_min ? b.inv_zeta_q30 : inv_zeta_min;  // sigma_zeta grows with lambda
+    c->reachable = gap < kLineReach.r[k].lambda_q4;
   }
-  // The zeta window: the least |dzeta| with t_zeta >= 4 at the window's largest sigma_zeta.
-  std::uint32_t q = 0xFFFFFFFFu;
-  if (inv_zeta_min != 0 && inv_zeta_min != 0xFFFFFFFFu) {
-    udiv64_32(likelihood::kTLimitQ30 + inv_zeta_min - 1, inv_zeta_min, &q, nullptr);  // ceil
-  }
-  c->zeta_window = q;
   return true;
+}
+
+// u_p of a pose for kSrlDirections' kappa = 0, 90, -45, 45 deg: y, -x and
+// (y + x) cos 45, (y - x) cos 45 (tables.cpp asserts the directions), the
+// general y cos - x sin without its zero and unit products: the same bits.
+struct Projections {
+  mm_q4 u[kLineDirections];
+};
+inline Projections project(const Pose& pose) noexcept {
+  // |x|, |y| <= 100 m q4 < 2^21: the sums and products fit.
+  const q30 c = kSrlLines.cos[2];
+  return Projections{{pose.y, -pose.x, static_cast<mm_q4>(round_shift(std::int64_t{pose.y + pose.x} * c, kQ30Shift)),
+                      static_cast<mm_q4>(round_shift(std::int64_t{pose.y - pose.x} * c, kQ30Shift))}};
+}
+
+// A candidate `line` at signed distance s = rho_j - u_p from a pose whose
+// zeta + theta is `zeta_plus_theta`: false (the density is 0) when it lies
+// beyond its table interval's reaches (kLineReach), else what pair_gaussian
+// needs. The cheap test every pair takes.
+struct PairTerms {
+  mm_q4 lambda_j;
+  std::uint32_t dlambda;  // |lambda - lambda_j|, 1/16 mm
+  std::uint32_t dzeta;    // |zeta - zeta_j|, 2^-20 turn, wrapped (spec NOTE)
+};
+inline bool within_reach(const LineContext& c, const SrlLine& line, mm_q4 s, Angle zeta_plus_theta,
+                         PairTerms* t) noexcept {
+  t->lambda_j = s < 0 ? -s : s;  // |s| < 2^22
+  const std::uint32_t k = static_cast<std::uint32_t>(t->lambda_j) >> kLineNoiseStepShift;
+  const LineReach& reach = kLineReach.r[k < kLineNoiseSteps ? k : kLineNoiseSteps];
+  t->dlambda = abs_u32(c.lambda - t->lambda_j);
+  if (t->dlambda >= reach.lambda_q4) return false;
+  const Angle foot = s >= 0 ? line.foot_if_below : line.foot_if_above;
+  t->dzeta = abs_u32((zeta_plus_theta - foot).signed_bam() >> 12);
+  return t->dzeta < reach.zeta;
+}
+
+// The density (eq. 4.3.14, likelihood_q31 < 2^24) of a pair within reach;
+// the Gaussian's factors are interpolated only as far as the pair needs them:
+// sigma_lambda's first, sigma_zeta's once t_lambda < 4, the peak once the
+// exponent is below 16.
+inline std::uint32_t pair_gaussian(PairTerms t) noexcept {
+  const likelihood::NoiseSpan n = likelihood::noise_span(t.lambda_j);
+  std::uint32_t a = 0, b = 0;
+  if (!likelihood::t_squared(t.dlambda, likelihood::interpolate(n.a->inv_lambda_q30, n.b->inv_lambda_q30, n.f), &a) ||
+      !likelihood::t_squared(t.dzeta, likelihood::interpolate(n.a->inv_zeta_q30, n.b->inv_zeta_q30, n.f), &b) ||
+      a + b >= likelihood::kELimitQ16) {
+    return 0;
+  }
+  return likelihood::density(likelihood::interpolate(n.a->peak, n.b->peak, n.f), a, b);
+}
+
+// The mixture's 1 / count (eq. 4.3.16-4.3.18) of a sum of densities (< 11 * 2^24).
+inline likelihood_q31 mixture(const LineContext& c, std::uint32_t sum) noexcept {
+  return static_cast<likelihood_q31>((std::uint64_t{sum} * c.mixture_q32) >> 32);
 }
 
 // P(reading | pose) as a likelihood_q31.
 inline likelihood_q31 likelihood_of(const LineContext& c, const Pose& pose) noexcept {
-  if (c.window_lo > c.window_hi) return 0;
-  // u_p for the four directions (|x|, |y| <= 100 m q4 < 2^21: the products fit).
-  mm_q4 u[kLineDirections];
-  for (int p = 0; p < kLineDirections; ++p) {
-    u[p] = static_cast<mm_q4>(
-        round_shift(std::int64_t{pose.y} * kSrlLines.cos[p] - std::int64_t{pose.x} * kSrlLines.sin[p], kQ30Shift));
-  }
+  if (!c.reachable) return 0;
+  const Projections p = project(pose);
   const Angle zeta_plus_theta = c.zeta + pose.theta;  // zeta - zeta_j = zeta + theta - foot direction
-  std::uint64_t sum = 0;
+  std::uint32_t sum = 0;
   for (int j = c.first; j < c.first + c.count; ++j) {
     const SrlLine& line = kSrlLines.line[j];
-    const mm_q4 s = line.rho - u[line.direction];  // |s| < 2^22
-    const mm_q4 lambda_j = s < 0 ? -s : s;
-    if (lambda_j < c.window_lo || lambda_j > c.window_hi) continue;
-    const Angle foot = s >= 0 ? line.foot_if_below : line.foot_if_above;
-    const std::int32_t dzeta = (zeta_plus_theta - foot).signed_bam() >> 12;  // 2^-20 turn, wrapped (spec NOTE)
-    const std::uint32_t dzeta_abs = abs_u32(dzeta);
-    if (dzeta_abs >= c.zeta_window) continue;
-    const LineNoise noise = likelihood::line_noise_at(lambda_j);
-    const std::int32_t dlambda = c.lambda - lambda_j;
-    std::uint32_t a = 0, b = 0;
-    if (!likelihood::t_squared(abs_u32(dlambda), noise.inv_lambda_q30, &a) ||
-        !likelihood::t_squared(dzeta_abs, noise.inv_zeta_q30, &b)) {
-      continue;
-    }
-    sum += likelihood::density(noise.peak, a, b);  // eq. 4.3.14
+    PairTerms t{};
+    if (within_reach(c, line, line.rho - p.u[line.direction], zeta_plus_theta, &t)) sum += pair_gaussian(t);
   }
-  // The mixture's 1 / count (eq. 4.3.16-4.3.18); sum < 11 * 2^24.
-  return static_cast<likelihood_q31>((sum * c.mixture_q32) >> 32);
+  return mixture(c, sum);
 }
 
 }  // namespace line_kernel

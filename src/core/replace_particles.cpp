@@ -7,6 +7,7 @@
 
 #include "bits.hpp"
 #include "turf/localization.hpp"
+#include "turf/numerics.hpp"
 #include "weight_update.hpp"
 
 namespace turf {
@@ -36,6 +37,31 @@ Status replace_particles(ParticleFilter* filter, FilterWorkspace* workspace) noe
     filter->particles[k].weight = kEqualWeight;
   }
   return Status::ok;
+}
+
+std::int32_t effective_sample_size(const ParticleFilter& filter) noexcept {
+  // w >> 16 < 2^16 for every weight: the sum < 2^25, its square < 2^50, the
+  // squares' sum < 400 * 2^32; one division.
+  std::uint64_t sum = 0, squares = 0;
+  for (const Particle& p : filter.particles) {
+    const std::uint64_t w = p.weight >> 16;
+    sum += w;
+    squares += w * w;
+  }
+  if (squares == 0) return 0;
+  // ESS <= N: the quotient fits; udiv64_32 needs a 32-bit divisor.
+  int shift = 0;
+  while ((squares >> shift) > 0xFFFFFFFFu) ++shift;
+  std::uint32_t ess = 0;
+  udiv64_32((sum * sum) >> shift, static_cast<std::uint32_t>(squares >> shift), &ess, nullptr);
+  return static_cast<std::int32_t>(ess);
+}
+
+bool needs_replacement(const ParticleFilter& filter) noexcept {
+  const std::uint32_t share = filter.params.replace_below_ess;
+  if (share >= kQ16One) return true;
+  const auto below = static_cast<std::int32_t>((share * kParticleCount) >> 16);
+  return effective_sample_size(filter) < below;
 }
 
 }  // namespace turf

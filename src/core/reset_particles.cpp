@@ -24,19 +24,23 @@ std::int32_t samples_to_replace(const WeighResult& w, const FilterParams& p) noe
   return kParticleCount - static_cast<std::int32_t>(kept);
 }
 
-// Draw `n` samples into the first n particles, each with the mean weight;
-// those whose every draw fell outside the field stay as they were.
+// Draw `n` samples into the slots (s + floor(k N / n)) mod N from a random
+// s, each with the mean weight; a slot whose every draw fell outside the
+// field keeps its sample.
 template <typename Draw>
-Status replace_first(std::int32_t n, Draw draw, ParticleFilter* f, std::int32_t* out_replaced) noexcept {
+Status replace_spread(std::int32_t n, Draw draw, ParticleFilter* f, std::int32_t* out_replaced) noexcept {
   const std::uint64_t total = weight_update::weight_sum(*f);  // < 400 * 2^32
   std::uint32_t mean_weight = kWeightTotal / kParticleCount;
   if (total != 0) udiv64_32(total, kParticleCount, &mean_weight, nullptr);
+  const std::uint32_t start = n > 0 ? rng_below(&f->rng, kParticleCount) : 0;
   std::int32_t replaced = 0;
   for (std::int32_t k = 0; k < n; ++k) {
+    // floor(k N / n) < N grows with k: n distinct slots.
+    const std::uint32_t slot = (start + static_cast<std::uint32_t>(k * kParticleCount / n)) % kParticleCount;
     Pose pose{};
     if (draw(&pose) != Status::ok) continue;
-    f->particles[k].pose = pose;
-    f->particles[k].weight = mean_weight;
+    f->particles[slot].pose = pose;
+    f->particles[slot].weight = mean_weight;
     ++replaced;
   }
   f->resets += replaced;
@@ -55,7 +59,7 @@ Status reset_from_line(const LineReading& reading, const WeighResult& weigh, Par
   Rng scratch = filter->rng;  // validate the reading without using the generator
   if (draw_from_line(reading, 1, &scratch, &probe) == Status::invalid_argument) return Status::invalid_argument;
   const std::int32_t attempts = filter->params.draw_attempts;
-  return replace_first(samples_to_replace(weigh, filter->params),
+  return replace_spread(samples_to_replace(weigh, filter->params),
                        [&](Pose* p) { return draw_from_line(reading, attempts, &filter->rng, p); }, filter, out_replaced);
 }
 
@@ -68,7 +72,7 @@ Status reset_from_landmark(const LandmarkReading& reading, const WeighResult& we
     return Status::invalid_argument;
   }
   const std::int32_t attempts = filter->params.draw_attempts;
-  return replace_first(samples_to_replace(weigh, filter->params),
+  return replace_spread(samples_to_replace(weigh, filter->params),
                        [&](Pose* p) { return draw_from_landmark(reading, filter->params, attempts, &filter->rng, p); },
                        filter, out_replaced);
 }

@@ -4,13 +4,12 @@
 // seed, 0 included, gives a state that is not all zero.
 #include <cstdint>
 
+#include "random_kernel.hpp"
 #include "turf/localization.hpp"
 
 namespace turf {
 
 namespace {
-
-constexpr std::uint32_t rotl(std::uint32_t x, int k) noexcept { return (x << k) | (x >> (32 - k)); }
 
 std::uint32_t splitmix32(std::uint32_t* x) noexcept {
   std::uint32_t z = (*x += 0x9E3779B9u);
@@ -28,18 +27,7 @@ void rng_seed(std::uint32_t seed, Rng* rng) noexcept {
   if ((rng->s[0] | rng->s[1] | rng->s[2] | rng->s[3]) == 0) rng->s[0] = 1;  // never all zero
 }
 
-std::uint32_t rng_next(Rng* rng) noexcept {
-  std::uint32_t* s = rng->s;
-  const std::uint32_t result = rotl(s[0] + s[3], 7) + s[0];
-  const std::uint32_t t = s[1] << 9;
-  s[2] ^= s[0];
-  s[3] ^= s[1];
-  s[1] ^= s[2];
-  s[0] ^= s[3];
-  s[2] ^= t;
-  s[3] = rotl(s[3], 11);
-  return result;
-}
+std::uint32_t rng_next(Rng* rng) noexcept { return random_kernel::next(rng); }
 
 std::uint32_t rng_below(Rng* rng, std::uint32_t n) noexcept {
   // The high word of output * n: one MULTU, no division; bias < n / 2^32.

@@ -15,8 +15,7 @@ bool readings_valid(const StepReadings& r, const FilterParams& params) noexcept 
     return false;
   }
   for (std::int32_t i = 0; i < r.line_count; ++i) {
-    line_kernel::LineContext c{};
-    if (!line_kernel::make_context(r.lines[i], &c)) return false;
+    if (!line_kernel::valid(r.lines[i])) return false;
   }
   for (std::int32_t i = 0; i < r.landmark_count; ++i) {
     landmark_kernel::LandmarkContext c{};
@@ -25,12 +24,13 @@ bool readings_valid(const StepReadings& r, const FilterParams& params) noexcept 
   return true;
 }
 
-// After a weigh: normalize and re-place unless no particle could have made
-// the reading (then the weights stand and the reset re-places them all).
+// After a weigh: normalize, and re-place when too few samples carry the
+// weight; nothing when no particle could have made the reading (then the
+// weights stand and the reset re-places them all).
 void update(const WeighResult& w, ParticleFilter* f, FilterWorkspace* ws) noexcept {
   if (w.nonzero == 0) return;
   normalize_weights(f);
-  replace_particles(f, ws);
+  if (needs_replacement(*f)) replace_particles(f, ws);
 }
 
 }  // namespace

@@ -170,6 +170,22 @@ constexpr bool peaks_fit(const LineNoiseTable& t) {
   return true;
 }
 
+// likelihood::interpolate multiplies a step's difference by up to 255 in 32
+// bits: every step of the interpolated columns differs by less than 2^23.
+constexpr std::uint32_t step_of(std::uint32_t a, std::uint32_t b) { return a > b ? a - b : b - a; }
+constexpr bool line_noise_steps_small(const LineNoiseTable& t) {
+  for (int k = 0; k < kLineNoiseSteps; ++k) {
+    const LineNoiseEntry &a = t.e[k], &b = t.e[k + 1];
+    if (step_of(a.inv_lambda_q30, b.inv_lambda_q30) >= (1u << 23) || step_of(a.inv_zeta_q30, b.inv_zeta_q30) >= (1u << 23) ||
+        step_of(a.peak, b.peak) >= (1u << 23) ||
+        step_of(static_cast<std::uint32_t>(a.sigma_lambda_q4), static_cast<std::uint32_t>(b.sigma_lambda_q4)) >= (1u << 23) ||
+        step_of(a.sigma_zeta_bam, b.sigma_zeta_bam) >= (1u << 23)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 // The field's lines for the SRL: kFieldLines' kappas are 0, 90, -45 and 45 deg.
 constexpr Angle kSrlDirections[kLineDirections] = {angle_from_deg(0), angle_from_deg(90), angle_from_deg(-45),
                                                   angle_from_deg(45)};
@@ -232,6 +248,15 @@ constexpr bool srl_lines_consistent(const SrlLines& t) {
 
 constexpr SinTable kSinTable = make_sin_table();
 static_assert(kSinTable.v[0] == 0 && kSinTable.v[kSinTableSteps] == kQ30One, "sin 0 = 0, sin 90 = 1");
+// fine_trig::sin_quarter interpolates with one unsigned multiply: every step
+// rises, by less than 2^22.
+constexpr bool sin_steps_rise(const SinTable& t) {
+  for (int i = 0; i < kSinTableSteps; ++i) {
+    if (t.v[i + 1] < t.v[i] || t.v[i + 1] - t.v[i] >= (1 << 22)) return false;
+  }
+  return true;
+}
+static_assert(sin_steps_rise(kSinTable), "kSinTable rises in steps below 2^22");
 
 constexpr GaussQuantiles kGaussQuantiles = {{
     0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150,
@@ -269,13 +294,45 @@ constexpr GaussQuantiles kGaussQuantiles = {{
     14283,
 }};
 
+// move_particle clamps a caller's deviates to +-14336 (3.5 sd), gauss_q12's range.
+static_assert(kGaussQuantiles.q12[kGaussBins] < 14336, "gauss_q12 stays within 3.5 sd");
+
 constexpr Exp2Table kExp2Table = make_exp2_table();
 static_assert(kExp2Table.v[0] == kQ30One, "2^0 = 1");
 
 constexpr LineNoiseTable kLineNoise = make_line_noise();
 static_assert(peaks_fit(kLineNoise), "likelihoods and inverse sigmas fit their formats");
+static_assert(line_noise_steps_small(kLineNoise), "kLineNoise interpolates in 32 bits");
+
+constexpr LineReachTable make_line_reach(const LineNoiseTable& t) {
+  LineReachTable r{};
+  for (int k = 0; k <= kLineNoiseSteps; ++k) {
+    const LineNoiseEntry &e = t.e[k], &next = t.e[k < kLineNoiseSteps ? k + 1 : k];
+    const std::uint64_t inv_lambda = e.inv_lambda_q30 < next.inv_lambda_q30 ? e.inv_lambda_q30 : next.inv_lambda_q30;
+    const std::uint64_t inv_zeta = e.inv_zeta_q30 < next.inv_zeta_q30 ? e.inv_zeta_q30 : next.inv_zeta_q30;
+    r.r[k].lambda_q4 = static_cast<std::uint32_t>(((std::uint64_t{1} << 32) + inv_lambda - 1) / inv_lambda);
+    r.r[k].zeta = static_cast<std::uint32_t>(((std::uint64_t{1} << 32) + inv_zeta - 1) / inv_zeta);
+  }
+  return r;
+}
+constexpr LineReachTable kLineReach = make_line_reach(kLineNoise);
+
+// draw_from_landmark draws on the half circle towards the field: every
+// landmark must stand beyond a touch line.
+constexpr bool landmarks_beyond_touch_lines() {
+  for (const Landmark& l : kLandmarks) {
+    if (l.y < mm_to_q16(900) && l.y > mm_to_q16(-900)) return false;
+  }
+  return true;
+}
+static_assert(landmarks_beyond_touch_lines(), "the landmarks stand beyond the touch lines");
 
 constexpr SrlLines kSrlLines = make_srl_lines();
 static_assert(srl_lines_consistent(kSrlLines), "kSrlLines matches kFieldLines");
+// line_kernel::project writes u_p out for these four directions.
+static_assert(kSrlLines.cos[0] == kQ30One && kSrlLines.sin[0] == 0 && kSrlLines.cos[1] == 0 &&
+                  kSrlLines.sin[1] == kQ30One && kSrlLines.sin[2] == -kSrlLines.cos[2] &&
+                  kSrlLines.sin[3] == kSrlLines.cos[3] && kSrlLines.cos[2] == kSrlLines.cos[3],
+              "kSrlDirections are 0, 90, -45 and 45 deg");
 
 }  // namespace turf

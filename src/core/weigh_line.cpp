@@ -1,10 +1,45 @@
 // Sensor input (thesis sec. 4.2, eq. 4.2.1) from a wall/line reading: every
 // particle's weight times P(reading | its pose), eq. 4.3.7-4.3.18.
+//
+// The same sums as line_kernel::likelihood_of, taken candidate by candidate
+// over all the particles rather than particle by particle, so that a line's
+// constants stay in registers through 400 pairs: first each particle's
+// zeta + theta and its two diagonal projections into the workspace's poses
+// (x: u for kappa = -45 deg, y: for 45 deg, theta: zeta + theta), then one
+// pass a candidate adding its densities into the workspace's likelihoods.
+#include <cstdint>
+
 #include "line_kernel.hpp"
 #include "turf/localization.hpp"
 #include "weight_update.hpp"
 
 namespace turf {
+
+namespace {
+
+// u_p of particle i for direction P (line_kernel::project: y, -x, then the
+// diagonals from the scratch).
+template <int P>
+mm_q4 projection(const ParticleFilter& f, const Pose* scratch, int i) noexcept {
+  if (P == 0) return f.particles[i].pose.y;
+  if (P == 1) return -f.particles[i].pose.x;
+  if (P == 2) return scratch[i].x;
+  return scratch[i].y;
+}
+
+// The line is a copy: its fields stay in registers through the loop.
+template <int P>
+void add_candidate(const line_kernel::LineContext& c, const SrlLine line, const ParticleFilter& f,
+                   FilterWorkspace* ws) noexcept {
+  for (int i = 0; i < kParticleCount; ++i) {
+    line_kernel::PairTerms t{};
+    if (line_kernel::within_reach(c, line, line.rho - projection<P>(f, ws->poses, i), ws->poses[i].theta, &t)) {
+      ws->likelihood[i] += line_kernel::pair_gaussian(t);
+    }
+  }
+}
+
+}  // namespace
 
 Status weigh_line(const LineReading& reading, ParticleFilter* filter, FilterWorkspace* workspace,
                   WeighResult* result) noexcept {
@@ -13,8 +48,23 @@ Status weigh_line(const LineReading& reading, ParticleFilter* filter, FilterWork
     return Status::invalid_argument;
   }
   for (int i = 0; i < kParticleCount; ++i) {
-    workspace->likelihood[i] = line_kernel::likelihood_of(c, filter->particles[i].pose);
+    const Pose& pose = filter->particles[i].pose;
+    const line_kernel::Projections p = line_kernel::project(pose);
+    workspace->poses[i] = Pose{p.u[2], p.u[3], c.zeta + pose.theta};
+    workspace->likelihood[i] = 0;
   }
+  if (c.reachable) {
+    for (int j = c.first; j < c.first + c.count; ++j) {
+      const SrlLine& line = kSrlLines.line[j];
+      switch (line.direction) {
+        case 0: add_candidate<0>(c, line, *filter, workspace); break;
+        case 1: add_candidate<1>(c, line, *filter, workspace); break;
+        case 2: add_candidate<2>(c, line, *filter, workspace); break;
+        default: add_candidate<3>(c, line, *filter, workspace); break;
+      }
+    }
+  }
+  for (int i = 0; i < kParticleCount; ++i) workspace->likelihood[i] = line_kernel::mixture(c, workspace->likelihood[i]);
   weight_update::apply(workspace->likelihood, c.best, filter, result);
   return Status::ok;
 }

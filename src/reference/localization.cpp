@@ -1,0 +1,421 @@
+#include "reference/localization.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "turf/field.hpp"
+#include "turf/tables.hpp"
+
+namespace turf {
+namespace ref {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kTwo32 = 4294967296.0;
+constexpr double kDegPerBam = 360.0 / kTwo32;  // 45 / 2^29: exact
+constexpr double kQ16 = 65536.0;
+constexpr double kQ4 = 16.0;
+constexpr double kPoseLimitMm = 100000.0;  // localization.hpp: kPoseLimit
+constexpr std::size_t kN = kParticleCount;
+
+double rad(double deg) { return deg * (kPi / 180.0); }
+double deg(double rad) { return rad * (180.0 / kPi); }
+double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+// round(v) by the library's rule: to nearest, ties toward +infinity.
+double round_half_up(double v) { return std::floor(v + 0.5); }
+
+// The candidates of a kind (eq. 4.3.16-4.3.18): the 8 walls, the 3 painted lines, all 11.
+void candidates(LineKind kind, int* first, int* count) {
+  *first = kind == LineKind::line ? 8 : 0;
+  *count = kind == LineKind::wall ? 8 : kind == LineKind::line ? 3 : kFieldLineCount;
+}
+
+double gauss(Rng* rng) { return gauss_q12(rng) / 4096.0; }
+
+}  // namespace
+
+// ------------------------------------------------------------------ formats
+
+double deg_of(Angle a) { return a.signed_bam() * kDegPerBam; }
+
+double wrap_deg(double d) {
+  d = std::fmod(d, 360.0);
+  if (d > 180.0) d -= 360.0;
+  if (d <= -180.0) d += 360.0;
+  return d;
+}
+
+PoseD from_core(const Pose& p) { return PoseD{p.x / kQ4, p.y / kQ4, deg_of(p.theta)}; }
+OdometryD from_core(const Odometry& o) { return OdometryD{o.dx / kQ4, o.dy / kQ4, deg_of(o.dtheta)}; }
+LineReadingD from_core(const LineReading& r) { return LineReadingD{r.kind, r.lambda / kQ4, deg_of(r.zeta)}; }
+LandmarkReadingD from_core(const LandmarkReading& r) {
+  return LandmarkReadingD{r.landmark, r.distance / kQ4, deg_of(r.bearing)};
+}
+
+std::uint32_t bam_of(double d) {
+  double v = std::fmod(round_half_up(d / kDegPerBam), kTwo32);
+  if (v < 0) v += kTwo32;
+  return static_cast<std::uint32_t>(static_cast<std::uint64_t>(v));
+}
+
+// ------------------------------------------------------------------ predict
+
+SpreadD step_spread(const Odometry& o, const FilterParams& p) {
+  const double length = std::hypot(o.dx / kQ4, o.dy / kQ4);
+  return SpreadD{length, std::max(p.translation_noise / kQ16 * length, p.translation_noise_min / kQ4),
+                 p.rotation_noise_deg_q16 / kQ16 + p.rotation_per_turn / kQ16 * std::fabs(deg_of(o.dtheta))};
+}
+
+OdometryD noisy_odometry(const Odometry& o, const StepNoise& n, const StepSpread& s) {
+  // Each product is below 2^47: exact.
+  const double t = s.translation_sd, r = s.rotation_sd_bam;
+  return OdometryD{(o.dx + round_half_up(n.n_x * t / 4096.0)) / kQ4, (o.dy + round_half_up(n.n_y * t / 4096.0)) / kQ4,
+                   deg_of(o.dtheta) + round_half_up(n.n_theta * r / 4096.0) * kDegPerBam};
+}
+
+OdometryD noisy_odometry(const OdometryD& o, double n_x, double n_y, double n_theta, const SpreadD& s) {
+  return OdometryD{o.dx + n_x * s.translation_mm, o.dy + n_y * s.translation_mm, o.dtheta + n_theta * s.rotation_deg};
+}
+
+PoseD move(const PoseD& p, const OdometryD& d) {
+  const double t = rad(p.theta), c = std::cos(t), s = std::sin(t);
+  // The robot's right axis is (sin, -cos), its forward axis (cos, sin) (eq. 4.3.5).
+  return PoseD{p.x + d.dx * s + d.dy * c, p.y - d.dx * c + d.dy * s, p.theta + d.dtheta};
+}
+
+// ------------------------------------------------------------------ weigh
+
+LineSigmaD line_sigma(double l) {
+  return LineSigmaD{0.0002 * l * l - 0.0869 * l + 19.695,        // (4.3.12)
+                    0.0000007 * l * l + 0.0007 * l + 3.3993};    // (4.3.13)
+}
+
+CandidateD line_candidate(const PoseD& p, int j) {
+  const FieldLine& f = kFieldLines[j];
+  const double rho = f.rho / kQ16, k = rad(deg_of(f.kappa)), th = rad(p.theta);
+  const double c = p.x * std::cos(k) + p.y * std::sin(k);
+  // Eq. 4.3.7-4.3.8: the foot of the perpendicular in Sigma_robot.
+  const double xr = -rho * std::cos(th - k) + c * std::sin(th - k) - p.x * std::sin(th) + p.y * std::cos(th);
+  const double yr = rho * std::sin(th - k) + c * std::cos(th - k) - p.x * std::cos(th) - p.y * std::sin(th);
+  const double lambda = std::hypot(xr, yr);  // (4.3.9)
+  if (lambda < 1e-9) return CandidateD{0.0, wrap_deg(deg_of(f.kappa) + 90.0 - p.theta)};
+  return CandidateD{lambda, deg(std::atan2(-xr, yr))};  // (4.3.10)
+}
+
+double line_likelihood(const PoseD& p, const LineReadingD& r, Cutoff cutoff) {
+  int first = 0, count = 0;
+  candidates(r.kind, &first, &count);
+  double sum = 0;
+  for (int j = first; j < first + count; ++j) {
+    const CandidateD c = line_candidate(p, j);
+    const LineSigmaD s = line_sigma(c.lambda_j);
+    const double dl = r.lambda - c.lambda_j, dz = wrap_deg(r.zeta - c.zeta_j);
+    const double e = dl * dl / (2 * s.lambda * s.lambda) + dz * dz / (2 * s.zeta * s.zeta);
+    if (cutoff == Cutoff::exponent16 && e >= 16.0) continue;
+    sum += std::exp(-e) / (2 * kPi * s.lambda * s.zeta);  // (4.3.14)
+  }
+  return sum / count;
+}
+
+double line_best(const LineReadingD& r) {
+  int first = 0, count = 0;
+  candidates(r.kind, &first, &count);
+  const LineSigmaD s = line_sigma(r.lambda);
+  return 1.0 / (2 * kPi * s.lambda * s.zeta) / count;
+}
+
+namespace {
+
+double landmark_sd(double d, const FilterParams& p) {
+  return std::max(p.landmark_distance_sd / kQ16 * d, p.landmark_distance_sd_min / kQ4);
+}
+
+}  // namespace
+
+double landmark_likelihood(const PoseD& p, const LandmarkReadingD& r, const FilterParams& params, Cutoff cutoff) {
+  const Landmark& l = kLandmarks[r.landmark];
+  const double dx = l.x / kQ16 - p.x, dy = l.y / kQ16 - p.y;
+  const double d = std::hypot(dx, dy);
+  if (d == 0) return 0;
+  const double bearing_j = deg(std::atan2(dy, dx)) - p.theta;
+  const double sd = landmark_sd(d, params), sb = params.landmark_bearing_sd_deg_q16 / kQ16;
+  const double dd = r.distance - d, db = wrap_deg(r.bearing - bearing_j);
+  const double e = dd * dd / (2 * sd * sd) + db * db / (2 * sb * sb);
+  if (cutoff == Cutoff::exponent16 && e >= 16.0) return 0;
+  return std::exp(-e) / (2 * kPi * sd * sb);
+}
+
+double landmark_best(const LandmarkReadingD& r, const FilterParams& params) {
+  return 1.0 / (2 * kPi * landmark_sd(r.distance, params) * (params.landmark_bearing_sd_deg_q16 / kQ16));
+}
+
+WeighD weigh(const std::vector<double>& w, const std::vector<double>& l, double total) {
+  WeighD out{w, 0.0, 0};
+  double sum = 0, sum_w = 0;
+  std::vector<double> products(w.size());
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    products[i] = w[i] * l[i];  // (4.2.1)
+    sum += products[i];
+    sum_w += w[i];
+    out.nonzero += products[i] > 0 ? 1 : 0;
+  }
+  if (sum <= 0) return out;
+  out.mean = sum / sum_w;
+  for (std::size_t i = 0; i < w.size(); ++i) out.weights[i] = products[i] / sum * total;  // (4.2.2)
+  return out;
+}
+
+// ------------------------------------------------------------------ re-place
+
+std::vector<int> resample_indices(const std::vector<std::uint32_t>& weights, std::uint32_t u) {
+  std::uint64_t sum = 0;
+  for (const std::uint32_t w : weights) sum += w;
+  int shift = 0;
+  while ((sum >> shift) > 0xFFFFFFFFu) ++shift;  // the shift that brings the sum's top bit to 2^31
+  std::vector<std::uint64_t> nc(weights.size());  // N C_i
+  std::uint64_t c = 0;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    c += weights[i] >> shift;
+    nc[i] = kN * c;
+  }
+  const std::uint64_t total = c;
+  std::vector<int> out;
+  if (total == 0) return out;
+  const std::uint64_t r = (std::uint64_t{u} * total) >> 32;  // floor(u W / 2^32) < W
+  for (std::size_t k = 0; k < kN; ++k) {
+    const std::uint64_t pointer = r + k * total;
+    const auto it = std::upper_bound(nc.begin(), nc.end(), pointer);  // the first N C_i > pointer
+    out.push_back(static_cast<int>(std::min<std::ptrdiff_t>(it - nc.begin(), static_cast<std::ptrdiff_t>(kN) - 1)));
+  }
+  return out;
+}
+
+std::vector<int> resample_indices(const std::vector<double>& weights, std::uint32_t u) {
+  std::vector<double> cumulative(weights.size());
+  double c = 0;
+  for (std::size_t i = 0; i < weights.size(); ++i) cumulative[i] = c += weights[i];
+  std::vector<int> out;
+  if (c <= 0) return out;
+  const double r = u / kTwo32 * c;
+  for (std::size_t k = 0; k < kN; ++k) {
+    const double pointer = (r + static_cast<double>(k) * c) / static_cast<double>(kN);
+    const auto it = std::upper_bound(cumulative.begin(), cumulative.end(), pointer);
+    out.push_back(
+        static_cast<int>(std::min<std::ptrdiff_t>(it - cumulative.begin(), static_cast<std::ptrdiff_t>(kN) - 1)));
+  }
+  return out;
+}
+
+// ------------------------------------------------------------------ estimate
+
+EstimateD estimate(const std::vector<PoseD>& poses, const std::vector<double>& w) {
+  EstimateD e{false, PoseD{0, 0, 0}, 0, 0, 0};
+  double sw = 0, sx = 0, sy = 0, sc = 0, ss = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    sw += w[i];
+    sx += w[i] * poses[i].x;
+    sy += w[i] * poses[i].y;
+    sc += w[i] * std::cos(rad(poses[i].theta));
+    ss += w[i] * std::sin(rad(poses[i].theta));
+  }
+  if (sw <= 0 || (sc == 0 && ss == 0)) return e;
+  e.ok = true;
+  e.mean = PoseD{sx / sw, sy / sw, deg(std::atan2(ss, sc))};
+  double qx = 0, qy = 0, qt = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const double dx = poses[i].x - e.mean.x, dy = poses[i].y - e.mean.y;
+    const double dt = wrap_deg(poses[i].theta - e.mean.theta);
+    qx += w[i] * dx * dx;
+    qy += w[i] * dy * dy;
+    qt += w[i] * dt * dt;
+  }
+  e.sd_x = std::sqrt(qx / sw);
+  e.sd_y = std::sqrt(qy / sw);
+  e.sd_theta = std::sqrt(qt / sw);
+  return e;
+}
+
+// ------------------------------------------------------------------ drawing from a reading
+
+bool inside_field(double x, double y) {
+  return std::fabs(x) <= 1400.0 && std::fabs(y) <= 900.0 && std::fabs(x) + std::fabs(y) <= 2000.0;
+}
+
+bool draw_from_line(const LineReadingD& r, int attempts, Rng* rng, PoseD* out) {
+  int first = 0, count = 0;
+  candidates(r.kind, &first, &count);
+  // The noise model as localization.hpp tabulates it: clamped beyond 4096 mm.
+  const LineSigmaD s = line_sigma(std::min(r.lambda, 16.0 * kLineNoiseSteps));
+  for (int a = 0; a < attempts; ++a) {
+    const int j = first + static_cast<int>(std::floor(rng_next(rng) * static_cast<double>(count) / kTwo32));
+    const FieldLine& f = kFieldLines[j];
+    const SrlLine& seg = kSrlLines.line[j];
+    const double t = rng_next(rng) / kTwo32;
+    const double px = seg.from_x / kQ4 + t * (seg.to_x - seg.from_x) / kQ4;
+    const double py = seg.from_y / kQ4 + t * (seg.to_y - seg.from_y) / kQ4;
+    // A wall's robot is on the field's side, below the line (u < rho) where rho > 0.
+    const bool below = j < 8 ? f.rho > 0 : (rng_next(rng) >> 31) != 0;
+    const double lambda = clamp(r.lambda + gauss(rng) * s.lambda, 0.0, kPoseLimitMm);
+    const double zeta = r.zeta + gauss(rng) * s.zeta;
+    const double k = rad(deg_of(f.kappa)), side = below ? -1.0 : 1.0;
+    // u = y cos(kappa) - x sin(kappa) grows along (-sin kappa, cos kappa).
+    const double x = px - side * lambda * std::sin(k), y = py + side * lambda * std::cos(k);
+    if (!inside_field(x, y)) continue;
+    *out = PoseD{x, y, deg_of(f.kappa) + (below ? 90.0 : -90.0) - zeta};  // zeta = foot direction - theta
+    return true;
+  }
+  return false;
+}
+
+bool draw_from_landmark(const LandmarkReadingD& r, const FilterParams& params, int attempts, Rng* rng, PoseD* out) {
+  const Landmark& l = kLandmarks[r.landmark];
+  const double sd = landmark_sd(r.distance, params), sb = params.landmark_bearing_sd_deg_q16 / kQ16;
+  for (int a = 0; a < attempts; ++a) {
+    // Uniform over the half circle towards the field (every landmark stands beyond a touch line).
+    const double toward_field = l.y > 0 ? -90.0 : 90.0;
+    const double from_landmark = toward_field - 90.0 + std::floor(rng_next(rng) / 2.0) * kDegPerBam;
+    const double d = clamp(r.distance + gauss(rng) * sd, 0.0, kPoseLimitMm);
+    const double bearing = r.bearing + gauss(rng) * sb;
+    const double x = l.x / kQ16 + d * std::cos(rad(from_landmark)), y = l.y / kQ16 + d * std::sin(rad(from_landmark));
+    if (!inside_field(x, y)) continue;
+    *out = PoseD{x, y, from_landmark + 180.0 - bearing};  // the landmark at theta + bearing
+    return true;
+  }
+  return false;
+}
+
+// ------------------------------------------------------------------ the whole filter
+
+namespace {
+
+void start(std::uint32_t seed, const FilterParams& params, Filter* f) {
+  rng_seed(seed, &f->rng);
+  f->params = params;
+  f->resets = 0;
+  f->poses.assign(kN, PoseD{0, 0, 0});
+  f->weights.assign(kN, 1.0 / static_cast<double>(kN));
+}
+
+// The samples a reading re-places (localization.hpp: reset_from_line).
+int samples_to_replace(const WeighD& w, double best, const FilterParams& p) {
+  if (w.nonzero == 0) return kParticleCount;
+  if (p.reset == ResetRule::thesis) return 0;
+  const double threshold = p.reset_threshold / kQ16 * best;
+  if (w.mean >= threshold) return 0;
+  return kParticleCount - static_cast<int>(std::floor(kParticleCount * w.mean / threshold));
+}
+
+// The reset's slots (localization.hpp: reset_from_line): (s + floor(k N /
+// n)) mod N from one s = floor(u N / 2^32) (rng_below's rule), drawn before the samples.
+template <typename Draw>
+void replace_spread(int n, Draw draw, Filter* f, StepResultD* result) {
+  double total = 0;
+  for (const double w : f->weights) total += w;
+  const double mean_weight = total / static_cast<double>(kN);
+  const std::size_t start =
+      n > 0 ? static_cast<std::size_t>(std::floor(rng_next(&f->rng) * static_cast<double>(kN) / kTwo32)) : 0;
+  int replaced = 0;
+  for (int k = 0; k < n; ++k) {
+    const std::size_t slot = (start + static_cast<std::size_t>(k * kParticleCount / n)) % kN;
+    PoseD p{0, 0, 0};
+    if (!draw(&p)) continue;
+    f->poses[slot] = p;
+    f->weights[slot] = mean_weight;
+    ++replaced;
+  }
+  f->resets += replaced;
+  result->replaced += replaced;
+  if (n > 0 && replaced == 0) ++result->rejected;
+}
+
+// Weigh, normalize and re-place unless every product is 0.
+WeighD update(const std::vector<double>& likelihoods, Filter* f) {
+  const WeighD w = weigh(f->weights, likelihoods, 1.0);
+  if (w.nonzero == 0) return w;
+  f->weights = w.weights;
+  // Re-place only when the effective sample size (sum w)^2 / sum w^2 is below
+  // the parameter's share of N (always at 1.0, the thesis's rule).
+  double sum = 0, squares = 0;
+  for (const double v : w.weights) {
+    sum += v;
+    squares += v * v;
+  }
+  if (f->params.replace_below_ess < kQ16One &&
+      sum * sum / squares >= std::floor(f->params.replace_below_ess * static_cast<double>(kN) / kQ16)) {
+    return w;
+  }
+  const std::vector<int> idx = resample_indices(w.weights, rng_next(&f->rng));
+  std::vector<PoseD> poses(kN);
+  for (std::size_t k = 0; k < kN; ++k) poses[k] = f->poses[static_cast<std::size_t>(idx[k])];
+  f->poses = poses;
+  f->weights.assign(kN, 1.0 / static_cast<double>(kN));
+  return w;
+}
+
+}  // namespace
+
+void init_uniform(std::uint32_t seed, const FilterParams& params, Filter* f) {
+  start(seed, params, f);
+  // The core's draws on its grid (rng_below's rule): the same samples, exactly.
+  constexpr double kWidth = 2 * 1400 * 16 + 1, kHeight = 2 * 900 * 16 + 1;
+  for (PoseD& p : f->poses) {
+    double x = 0, y = 0;
+    for (int a = 0; a < 64; ++a) {
+      const double cx = std::floor(rng_next(&f->rng) * kWidth / kTwo32) / kQ4 - 1400.0;
+      const double cy = std::floor(rng_next(&f->rng) * kHeight / kTwo32) / kQ4 - 900.0;
+      if (inside_field(cx, cy)) {
+        x = cx;
+        y = cy;
+        break;
+      }
+    }
+    p = PoseD{x, y, deg_of(Angle{rng_next(&f->rng)})};
+  }
+}
+
+void init_gaussian(std::uint32_t seed, const FilterParams& params, const PoseD& mean, double sd_mm, double sd_deg,
+                   Filter* f) {
+  start(seed, params, f);
+  for (PoseD& p : f->poses) {
+    const double nx = gauss(&f->rng), ny = gauss(&f->rng), nt = gauss(&f->rng);
+    p = PoseD{mean.x + nx * sd_mm, mean.y + ny * sd_mm, mean.theta + nt * sd_deg};
+  }
+}
+
+void predict(const Odometry& odometry, Filter* f) {
+  const SpreadD spread = ref::step_spread(odometry, f->params);
+  const OdometryD o = from_core(odometry);
+  for (PoseD& p : f->poses) {
+    const double nx = gauss(&f->rng), ny = gauss(&f->rng), nt = gauss(&f->rng);
+    p = move(p, noisy_odometry(o, nx, ny, nt, spread));
+    p.x = clamp(p.x, -kPoseLimitMm, kPoseLimitMm);
+    p.y = clamp(p.y, -kPoseLimitMm, kPoseLimitMm);
+  }
+}
+
+StepResultD srl_step(const Odometry& odometry, const std::vector<LineReadingD>& lines,
+                     const std::vector<LandmarkReadingD>& landmarks, Filter* f) {
+  StepResultD result{EstimateD{false, PoseD{0, 0, 0}, 0, 0, 0}, 0, 0};
+  predict(odometry, f);
+  std::vector<double> l(kN);
+  for (const LineReadingD& r : lines) {
+    for (std::size_t i = 0; i < kN; ++i) l[i] = line_likelihood(f->poses[i], r, Cutoff::exponent16);
+    const WeighD w = update(l, f);
+    const int attempts = f->params.draw_attempts;
+    replace_spread(samples_to_replace(w, line_best(r), f->params),
+                  [&](PoseD* p) { return draw_from_line(r, attempts, &f->rng, p); }, f, &result);
+  }
+  for (const LandmarkReadingD& r : landmarks) {
+    for (std::size_t i = 0; i < kN; ++i) l[i] = landmark_likelihood(f->poses[i], r, f->params, Cutoff::exponent16);
+    const WeighD w = update(l, f);
+    const int attempts = f->params.draw_attempts;
+    replace_spread(samples_to_replace(w, landmark_best(r, f->params), f->params),
+                  [&](PoseD* p) { return draw_from_landmark(r, f->params, attempts, &f->rng, p); }, f, &result);
+  }
+  result.estimate = estimate(f->poses, f->weights);
+  return result;
+}
+
+}  // namespace ref
+}  // namespace turf
