@@ -220,9 +220,9 @@ struct SrlWindowCounts {
 SrlWindowCounts srl_window_counts(const LineReading& r, const ParticleFilter& f) {
   SrlWindowCounts n{0, 0, 0};
   line_kernel::LineContext c{};
-  if (!line_kernel::make_context(r, &c) || !c.reachable) return n;
+  if (!line_kernel::make_context(r, &c)) return n;
   for (const Particle& particle : f.particles) {
-    const line_kernel::Projections p = line_kernel::project(particle.pose);
+    const line_kernel::Projections p = line_kernel::project(particle.pose.x, particle.pose.y);
     const Angle zeta_plus_theta = c.zeta + particle.pose.theta;
     for (int j = c.first; j < c.first + c.count; ++j) {
       const SrlLine& line = kSrlLines.line[j];

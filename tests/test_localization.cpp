@@ -4,6 +4,7 @@
 // stage-by-stage comparison is tests/test_localization_differential.cpp.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -241,6 +242,37 @@ TEST(Localization, MoveParticleTakesAnyInput) {
   EXPECT_EQ(p.x, q4(1000));
 }
 
+// Only a caller can put a particle beyond kPoseLimit; every step reads it
+// as at the limit (and, under the sanitizers, nothing overflows).
+TEST(Localization, StepsReadAPoseBeyondTheLimitAsAtIt) {
+  constexpr std::int32_t kMax = 0x7FFFFFFF, kMin = -kMax - 1;
+  const Pose far{kMax, kMin, angle_of(30)}, at_limit{kPoseLimit, -kPoseLimit, angle_of(30)};
+  // Goal line 2 (x = 1400 mm) from the limit's x = 100 m, behind-left at 150 deg.
+  const LineReading line{LineKind::unknown, q4(98600), angle_of(150)};
+  const LandmarkReading landmark{0, q4(900), angle_of(-20)};
+  likelihood_q31 a = 1, line_at_limit = 2, b = 3, landmark_at_limit = 4;
+  ASSERT_EQ(line_likelihood(far, line, &a), Status::ok);
+  ASSERT_EQ(line_likelihood(at_limit, line, &line_at_limit), Status::ok);
+  EXPECT_EQ(a, line_at_limit);
+  EXPECT_GT(line_at_limit, 0u);  // read at the limit (100 m), not at 134 km
+  ASSERT_EQ(landmark_likelihood(far, landmark, kDefaultFilterParams, &b), Status::ok);
+  ASSERT_EQ(landmark_likelihood(at_limit, landmark, kDefaultFilterParams, &landmark_at_limit), Status::ok);
+  EXPECT_EQ(b, landmark_at_limit);
+  Fixture fx;
+  ASSERT_EQ(init_uniform(3, kDefaultFilterParams, fx.filter.get()), Status::ok);
+  for (int i = 0; i < kParticleCount; i += 2) fx.filter->particles[i].pose = i % 4 == 0 ? far : Pose{kMin, kMax, Angle{0}};
+  WeighResult w{};
+  EXPECT_EQ(weigh_line(line, fx.filter.get(), fx.workspace.get(), &w), Status::ok);
+  EXPECT_EQ(fx.workspace->likelihood[0], line_at_limit);  // particle 0 is `far`
+  EXPECT_EQ(weigh_landmark(landmark, fx.filter.get(), fx.workspace.get(), &w), Status::ok);
+  EXPECT_EQ(fx.workspace->likelihood[0], landmark_at_limit);
+  for (Particle& p : fx.filter->particles) p.weight = kWeightTotal / kParticleCount;
+  PoseEstimate e{};
+  ASSERT_EQ(estimate_pose(*fx.filter, &e), Status::ok);
+  EXPECT_LE(e.mean.x < 0 ? -std::int64_t{e.mean.x} : e.mean.x, kPoseLimit);
+  EXPECT_LE(e.sd_x, 2 * kPoseLimit);
+}
+
 TEST(Localization, NoiseScalesBySpread) {
   const StepSpread spread{q4(8), angle_of(2).bam};
   // One sd of each: dx + 8 mm, dy - 8 mm, dtheta + 2 deg.
@@ -358,6 +390,26 @@ TEST(Localization, WeighMultipliesTheWeightsByTheLikelihoods) {
   const std::uint64_t sum = weight_sum(*fx.filter);
   EXPECT_GE(sum, std::uint64_t{1} << 30);
   EXPECT_LT(sum, std::uint64_t{1} << 31);
+}
+
+// kLineReach: for each interval, the least difference whose t reaches 4 at
+// the interval's smaller 1 / (sqrt 2 sigma), so that a pair at or beyond it
+// has t >= 4 whatever the interpolation gives, and one below it may not.
+TEST(Localization, LineReachIsTheLeastDifferenceWithTFour) {
+  constexpr std::uint64_t kFour = std::uint64_t{1} << 32;  // t = 4 in q30
+  for (int k = 0; k <= kLineNoiseSteps; ++k) {
+    const LineNoiseEntry &e = kLineNoise.e[k], &next = kLineNoise.e[k < kLineNoiseSteps ? k + 1 : k];
+    const std::uint64_t inv_l = std::min(e.inv_lambda_q30, next.inv_lambda_q30);
+    const std::uint64_t inv_z = std::min(e.inv_zeta_q30, next.inv_zeta_q30);
+    const LineReach& r = kLineReach.r[k];
+    EXPECT_GE(r.lambda_q4 * inv_l, kFour) << k;
+    EXPECT_LT((r.lambda_q4 - 1) * inv_l, kFour) << k;
+    EXPECT_GE(r.zeta * inv_z, kFour) << k;
+    EXPECT_LT((r.zeta - 1) * inv_z, kFour) << k;
+  }
+  // At 1 m: sigma_lambda 132.8 mm, sigma_zeta 4.80 deg; t = 4 at 5.66 sigma.
+  EXPECT_NEAR(kLineReach.r[62].lambda_q4 / 16.0, 4 * std::sqrt(2.0) * 132.8, 4 * std::sqrt(2.0) * 3.0);
+  EXPECT_NEAR(kLineReach.r[62].zeta * 360.0 / 1048576.0, 4 * std::sqrt(2.0) * 4.80, 0.2);
 }
 
 // weigh_line sums candidate by candidate over the cloud (weigh_line.cpp),

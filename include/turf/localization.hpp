@@ -39,8 +39,12 @@ struct Pose {
   Angle theta;
 };
 // Positions are kept within +-kPoseLimit in x and y (100 m: a particle that
-// walks off is clamped there, so that no product can overflow).
+// walks off is clamped there, so that no product can overflow). A position
+// beyond it (only a caller can write one) is read as at the limit by every step.
 constexpr mm_q4 kPoseLimit = 100000 * kMmOne;
+constexpr mm_q4 clamp_to_pose_limit(mm_q4 v) noexcept {
+  return v < -kPoseLimit ? -kPoseLimit : v > kPoseLimit ? kPoseLimit : v;
+}
 
 // Particle weights: non-negative integers of which only the ratios matter.
 // Every step keeps their sum at most kWeightTotal; normalize_weights brings

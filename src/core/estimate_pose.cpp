@@ -45,10 +45,10 @@ Status estimate_pose(const ParticleFilter& filter, PoseEstimate* out) noexcept {
   std::int64_t sx = 0, sy = 0, sc = 0, ss = 0;
   total = 0;
   for (const Particle& p : filter.particles) {
-    const auto w = static_cast<std::int32_t>(p.weight >> shift);  // |x| <= 2^21: sums < 2^52
+    const auto w = static_cast<std::int32_t>(p.weight >> shift);  // |x| <= kPoseLimit < 2^21: sums < 2^52
     total += static_cast<std::uint32_t>(w);
-    sx += std::int64_t{w} * p.pose.x;
-    sy += std::int64_t{w} * p.pose.y;
+    sx += std::int64_t{w} * clamp_to_pose_limit(p.pose.x);
+    sy += std::int64_t{w} * clamp_to_pose_limit(p.pose.y);
     const SinCos t = fine_trig::sincos(p.pose.theta);
     sc += std::int64_t{w} * (t.cos >> 15);  // q15: sums < 2^31 * 2^15
     ss += std::int64_t{w} * (t.sin >> 15);
@@ -68,14 +68,12 @@ Status estimate_pose(const ParticleFilter& filter, PoseEstimate* out) noexcept {
   // Second moments in q2 mm (|d| < 2^15 for |d| < 8 m; clamped beyond) and
   // 2^-16 turns, over the weights >> 8.
   std::uint64_t qx = 0, qy = 0, qt = 0, dropped = 0;
-  const auto clamp15 = [](std::int64_t d) {
-    return static_cast<std::int32_t>(d > 32767 ? 32767 : d < -32767 ? -32767 : d);
-  };
+  const auto clamp15 = [](std::int32_t d) { return d > 32767 ? 32767 : d < -32767 ? -32767 : d; };
   for (const Particle& p : filter.particles) {
     const std::uint32_t w = (p.weight >> shift) >> kWeightDrop;  // < 2^23
     dropped += w;
-    const std::int32_t dx = clamp15((std::int64_t{p.pose.x} - e.mean.x) >> 2);
-    const std::int32_t dy = clamp15((std::int64_t{p.pose.y} - e.mean.y) >> 2);
+    const std::int32_t dx = clamp15((clamp_to_pose_limit(p.pose.x) - e.mean.x) >> 2);  // < 2^22: int32
+    const std::int32_t dy = clamp15((clamp_to_pose_limit(p.pose.y) - e.mean.y) >> 2);
     const std::int32_t dt = (p.pose.theta - e.mean.theta).signed_bam() >> 16;  // wrapped
     qx += std::uint64_t{w} * static_cast<std::uint32_t>(dx * dx);  // squares < 2^30: one MULTU each
     qy += std::uint64_t{w} * static_cast<std::uint32_t>(dy * dy);

@@ -36,8 +36,9 @@ inline std::uint32_t distance_sd(const LandmarkContext& c, std::uint32_t d) noex
 
 // At a distance: 1 / (sqrt 2 sigma_d) per 1/16 mm in q30 (one division:
 // sigma_d >= 20 mm, so it is < 2^22) and the peak 1 / (2 pi sigma_d sigma_b)
-// as a likelihood_q31 from it by one multiply (relative error below 2^-21,
-// the division's truncation), capped at 2^24 - 1 (the format's bound;
+// as a likelihood_q31 from it by one multiply (relative error below 1 /
+// that quotient, the division's truncation: 1.1e-5 for a distance across
+// the field at the default 15 %), capped at 2^24 - 1 (the format's bound;
 // reached only with both sds at their smallest).
 struct DistanceNoise {
   std::uint32_t inv_q30;
@@ -77,7 +78,8 @@ inline bool make_context(const LandmarkReading& r, const FilterParams& p, Landma
 
 inline likelihood_q31 likelihood_of(const LandmarkContext& c, const Pose& pose) noexcept {
   // The bearing first: it rejects most of a spread cloud before the square root.
-  const std::int64_t dx = std::int64_t{c.x} - pose.x, dy = std::int64_t{c.y} - pose.y;  // |.| < 2^22
+  const std::int64_t dx = std::int64_t{c.x} - clamp_to_pose_limit(pose.x);  // |.| < 2^22
+  const std::int64_t dy = std::int64_t{c.y} - clamp_to_pose_limit(pose.y);
   Angle direction{};
   if (atan2_angle(static_cast<std::int32_t>(dy), static_cast<std::int32_t>(dx), &direction) != Status::ok) {
     return 0;  // on the landmark's axis: no bearing

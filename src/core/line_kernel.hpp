@@ -8,8 +8,7 @@
 // s >= 0: the thesis's "r > 0" for lambda = 0), so zeta_j = that direction -
 // theta (eq. 4.3.10 without its atan2: the same angle). Only the candidates
 // within their distance's reaches (where the sigmas can make the exponent
-// < 16) go on to the Gaussian; a reading that no distance can reach gives 0
-// at once.
+// < 16) go on to the Gaussian.
 #ifndef TURF_CORE_LINE_KERNEL_HPP
 #define TURF_CORE_LINE_KERNEL_HPP
 
@@ -30,7 +29,6 @@ struct LineContext {
   std::uint32_t mixture_q32;    // floor(2^32 / count)
   mm_q4 lambda;
   Angle zeta;
-  bool reachable;               // some lambda_j is within reach (kLineReach) of lambda
   likelihood_q31 best;          // peak(lambda) / count
 };
 
@@ -57,15 +55,6 @@ inline bool make_context(const LineReading& r, LineContext* c) noexcept {
   c->zeta = r.zeta;
   c->best = static_cast<likelihood_q31>(
       (std::uint64_t{likelihood::line_noise_at(r.lambda).peak} * c->mixture_q32) >> 32);
-  // Some table interval [16 k, 16 (k + 1)) mm (or the clamped one beyond)
-  // within its reach of lambda: else no candidate can make the exponent < 16.
-  c->reachable = false;
-  for (int k = 0; k <= kLineNoiseSteps && !c->reachable; ++k) {
-    const std::int64_t lo = std::int64_t{k} << kLineNoiseStepShift;
-    const std::int64_t hi = k < kLineNoiseSteps ? lo + (1 << kLineNoiseStepShift) : std::int64_t{0x7FFFFFFF};
-    const std::int64_t gap = r.lambda < lo ? lo - r.lambda : r.lambda > hi ? r.lambda - hi : 0;
-    c->reachable = gap < kLineReach.r[k].lambda_q4;
-  }
   return true;
 }
 
@@ -75,11 +64,11 @@ inline bool make_context(const LineReading& r, LineContext* c) noexcept {
 struct Projections {
   mm_q4 u[kLineDirections];
 };
-inline Projections project(const Pose& pose) noexcept {
-  // |x|, |y| <= 100 m q4 < 2^21: the sums and products fit.
+// x and y within kPoseLimit (< 2^21): the sums and products fit.
+inline Projections project(mm_q4 x, mm_q4 y) noexcept {
   const q30 c = kSrlLines.cos[2];
-  return Projections{{pose.y, -pose.x, static_cast<mm_q4>(round_shift(std::int64_t{pose.y + pose.x} * c, kQ30Shift)),
-                      static_cast<mm_q4>(round_shift(std::int64_t{pose.y - pose.x} * c, kQ30Shift))}};
+  return Projections{{y, -x, static_cast<mm_q4>(round_shift(std::int64_t{y + x} * c, kQ30Shift)),
+                      static_cast<mm_q4>(round_shift(std::int64_t{y - x} * c, kQ30Shift))}};
 }
 
 // A candidate `line` at signed distance s = rho_j - u_p from a pose whose
@@ -125,8 +114,7 @@ inline likelihood_q31 mixture(const LineContext& c, std::uint32_t sum) noexcept 
 
 // P(reading | pose) as a likelihood_q31.
 inline likelihood_q31 likelihood_of(const LineContext& c, const Pose& pose) noexcept {
-  if (!c.reachable) return 0;
-  const Projections p = project(pose);
+  const Projections p = project(clamp_to_pose_limit(pose.x), clamp_to_pose_limit(pose.y));
   const Angle zeta_plus_theta = c.zeta + pose.theta;  // zeta - zeta_j = zeta + theta - foot direction
   std::uint32_t sum = 0;
   for (int j = c.first; j < c.first + c.count; ++j) {

@@ -11,10 +11,6 @@ namespace turf {
 
 namespace {
 
-std::int32_t clamp_position(std::int32_t v) noexcept {
-  return v < -kPoseLimit ? -kPoseLimit : v > kPoseLimit ? kPoseLimit : v;
-}
-
 // move_particle's body, inlined into predict's loop.
 inline Pose move(Pose pose, const Odometry& o, const StepNoise& n, const StepSpread& spread) noexcept {
   // The noisy odometry in 32 bits: |n| < 3.5 * 2^12 and s_t < 2^16, so
@@ -34,8 +30,8 @@ inline Pose move(Pose pose, const Odometry& o, const StepNoise& n, const StepSpr
       round_shift(std::int64_t{dx} * sc.sin + std::int64_t{dy} * sc.cos, kQ30Shift));
   const auto my = static_cast<std::int32_t>(
       round_shift(std::int64_t{dy} * sc.sin - std::int64_t{dx} * sc.cos, kQ30Shift));
-  pose.x = clamp_position(clamp_position(pose.x) + mx);  // a caller's pose beyond the limit starts at it
-  pose.y = clamp_position(clamp_position(pose.y) + my);
+  pose.x = clamp_to_pose_limit(clamp_to_pose_limit(pose.x) + mx);  // a caller's pose beyond the limit starts at it
+  pose.y = clamp_to_pose_limit(clamp_to_pose_limit(pose.y) + my);
   pose.theta = pose.theta + o.dtheta + Angle{dtheta};
   return pose;
 }
@@ -59,8 +55,8 @@ Pose move_particle(Pose pose, const Odometry& o, const StepNoise& n, const StepS
   // +-3.5 sd, the translation's sd below 2^16 (4 m).
   const auto limit = [](std::int32_t v, std::int32_t bound) { return v < -bound ? -bound : v > bound ? bound : v; };
   constexpr std::int32_t kNoiseLimit = 14336;  // 3.5 * 4096 > kGaussQuantiles' last entry
-  pose.x = clamp_position(pose.x);
-  pose.y = clamp_position(pose.y);
+  pose.x = clamp_to_pose_limit(pose.x);
+  pose.y = clamp_to_pose_limit(pose.y);
   const Odometry odometry{limit(o.dx, 1000 * kMmOne), limit(o.dy, 1000 * kMmOne), o.dtheta};
   const StepNoise noise{limit(n.n_x, kNoiseLimit), limit(n.n_y, kNoiseLimit), limit(n.n_theta, kNoiseLimit)};
   const StepSpread bounded{spread.translation_sd < 0 ? 0 : spread.translation_sd > 0xFFFF ? 0xFFFF : spread.translation_sd,

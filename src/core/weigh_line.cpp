@@ -18,23 +18,38 @@ namespace turf {
 namespace {
 
 // u_p of particle i for direction P (line_kernel::project: y, -x, then the
-// diagonals from the scratch).
-template <int P>
+// diagonals from the scratch). Positions are read within kPoseLimit; the
+// clamp is left out (Clamp false) when every particle is inside it.
+template <int P, bool Clamp>
 mm_q4 projection(const ParticleFilter& f, const Pose* scratch, int i) noexcept {
-  if (P == 0) return f.particles[i].pose.y;
-  if (P == 1) return -f.particles[i].pose.x;
+  if (P == 0) return Clamp ? clamp_to_pose_limit(f.particles[i].pose.y) : f.particles[i].pose.y;
+  if (P == 1) return Clamp ? -clamp_to_pose_limit(f.particles[i].pose.x) : -f.particles[i].pose.x;
   if (P == 2) return scratch[i].x;
   return scratch[i].y;
 }
 
 // The line is a copy: its fields stay in registers through the loop.
-template <int P>
+template <int P, bool Clamp>
 void add_candidate(const line_kernel::LineContext& c, const SrlLine line, const ParticleFilter& f,
                    FilterWorkspace* ws) noexcept {
   for (int i = 0; i < kParticleCount; ++i) {
     line_kernel::PairTerms t{};
-    if (line_kernel::within_reach(c, line, line.rho - projection<P>(f, ws->poses, i), ws->poses[i].theta, &t)) {
+    if (line_kernel::within_reach(c, line, line.rho - projection<P, Clamp>(f, ws->poses, i), ws->poses[i].theta,
+                                  &t)) {
       ws->likelihood[i] += line_kernel::pair_gaussian(t);
+    }
+  }
+}
+
+template <bool Clamp>
+void add_candidates(const line_kernel::LineContext& c, const ParticleFilter& f, FilterWorkspace* ws) noexcept {
+  for (int j = c.first; j < c.first + c.count; ++j) {
+    const SrlLine& line = kSrlLines.line[j];
+    switch (line.direction) {
+      case 0: add_candidate<0, Clamp>(c, line, f, ws); break;
+      case 1: add_candidate<1, Clamp>(c, line, f, ws); break;
+      case 2: add_candidate<2, Clamp>(c, line, f, ws); break;
+      default: add_candidate<3, Clamp>(c, line, f, ws); break;
     }
   }
 }
@@ -47,22 +62,19 @@ Status weigh_line(const LineReading& reading, ParticleFilter* filter, FilterWork
   if (filter == nullptr || workspace == nullptr || result == nullptr || !line_kernel::make_context(reading, &c)) {
     return Status::invalid_argument;
   }
+  bool inside = true;  // every position within kPoseLimit (only a caller can break it)
   for (int i = 0; i < kParticleCount; ++i) {
     const Pose& pose = filter->particles[i].pose;
-    const line_kernel::Projections p = line_kernel::project(pose);
+    const mm_q4 x = clamp_to_pose_limit(pose.x), y = clamp_to_pose_limit(pose.y);
+    inside &= (x == pose.x) & (y == pose.y);
+    const line_kernel::Projections p = line_kernel::project(x, y);
     workspace->poses[i] = Pose{p.u[2], p.u[3], c.zeta + pose.theta};
     workspace->likelihood[i] = 0;
   }
-  if (c.reachable) {
-    for (int j = c.first; j < c.first + c.count; ++j) {
-      const SrlLine& line = kSrlLines.line[j];
-      switch (line.direction) {
-        case 0: add_candidate<0>(c, line, *filter, workspace); break;
-        case 1: add_candidate<1>(c, line, *filter, workspace); break;
-        case 2: add_candidate<2>(c, line, *filter, workspace); break;
-        default: add_candidate<3>(c, line, *filter, workspace); break;
-      }
-    }
+  if (inside) {
+    add_candidates<false>(c, *filter, workspace);
+  } else {
+    add_candidates<true>(c, *filter, workspace);
   }
   for (int i = 0; i < kParticleCount; ++i) workspace->likelihood[i] = line_kernel::mixture(c, workspace->likelihood[i]);
   weight_update::apply(workspace->likelihood, c.best, filter, result);
