@@ -18,38 +18,23 @@ namespace turf {
 namespace {
 
 // u_p of particle i for direction P (line_kernel::project: y, -x, then the
-// diagonals from the scratch). Positions are read within kPoseLimit; the
-// clamp is left out (Clamp false) when every particle is inside it.
-template <int P, bool Clamp>
+// diagonals from the scratch); every position is within kPoseLimit here.
+template <int P>
 mm_q4 projection(const ParticleFilter& f, const Pose* scratch, int i) noexcept {
-  if (P == 0) return Clamp ? clamp_to_pose_limit(f.particles[i].pose.y) : f.particles[i].pose.y;
-  if (P == 1) return Clamp ? -clamp_to_pose_limit(f.particles[i].pose.x) : -f.particles[i].pose.x;
+  if (P == 0) return f.particles[i].pose.y;
+  if (P == 1) return -f.particles[i].pose.x;
   if (P == 2) return scratch[i].x;
   return scratch[i].y;
 }
 
 // The line is a copy: its fields stay in registers through the loop.
-template <int P, bool Clamp>
+template <int P>
 void add_candidate(const line_kernel::LineContext& c, const SrlLine line, const ParticleFilter& f,
                    FilterWorkspace* ws) noexcept {
   for (int i = 0; i < kParticleCount; ++i) {
     line_kernel::PairTerms t{};
-    if (line_kernel::within_reach(c, line, line.rho - projection<P, Clamp>(f, ws->poses, i), ws->poses[i].theta,
-                                  &t)) {
+    if (line_kernel::within_reach(c, line, line.rho - projection<P>(f, ws->poses, i), ws->poses[i].theta, &t)) {
       ws->likelihood[i] += line_kernel::pair_gaussian(t);
-    }
-  }
-}
-
-template <bool Clamp>
-void add_candidates(const line_kernel::LineContext& c, const ParticleFilter& f, FilterWorkspace* ws) noexcept {
-  for (int j = c.first; j < c.first + c.count; ++j) {
-    const SrlLine& line = kSrlLines.line[j];
-    switch (line.direction) {
-      case 0: add_candidate<0, Clamp>(c, line, f, ws); break;
-      case 1: add_candidate<1, Clamp>(c, line, f, ws); break;
-      case 2: add_candidate<2, Clamp>(c, line, f, ws); break;
-      default: add_candidate<3, Clamp>(c, line, f, ws); break;
     }
   }
 }
@@ -72,11 +57,23 @@ Status weigh_line(const LineReading& reading, ParticleFilter* filter, FilterWork
     workspace->likelihood[i] = 0;
   }
   if (inside) {
-    add_candidates<false>(c, *filter, workspace);
+    for (int j = c.first; j < c.first + c.count; ++j) {
+      const SrlLine& line = kSrlLines.line[j];
+      switch (line.direction) {
+        case 0: add_candidate<0>(c, line, *filter, workspace); break;
+        case 1: add_candidate<1>(c, line, *filter, workspace); break;
+        case 2: add_candidate<2>(c, line, *filter, workspace); break;
+        default: add_candidate<3>(c, line, *filter, workspace); break;
+      }
+    }
+    for (int i = 0; i < kParticleCount; ++i) workspace->likelihood[i] = line_kernel::mixture(c, workspace->likelihood[i]);
   } else {
-    add_candidates<true>(c, *filter, workspace);
+    // A caller's particle beyond the limit: particle by particle, each
+    // position read at the limit (the same sums, the same bits).
+    for (int i = 0; i < kParticleCount; ++i) {
+      workspace->likelihood[i] = line_kernel::likelihood_of(c, filter->particles[i].pose);
+    }
   }
-  for (int i = 0; i < kParticleCount; ++i) workspace->likelihood[i] = line_kernel::mixture(c, workspace->likelihood[i]);
   weight_update::apply(workspace->likelihood, c.best, filter, result);
   return Status::ok;
 }
