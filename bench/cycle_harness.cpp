@@ -214,11 +214,11 @@ int srl_build_states(SrlState* states) {
 // within the lambda reach of lambda_j's table interval, within both reaches
 // (the Gaussian's sigmas interpolated), and with an exponent below 16 (exp
 // evaluated). The kernel's own tests, repeated (line_kernel.hpp).
-struct SrlWindowCounts {
+struct SrlReachCounts {
   std::int32_t in_lambda, in_both, exps;
 };
-SrlWindowCounts srl_window_counts(const LineReading& r, const ParticleFilter& f) {
-  SrlWindowCounts n{0, 0, 0};
+SrlReachCounts srl_reach_counts(const LineReading& r, const ParticleFilter& f) {
+  SrlReachCounts n{0, 0, 0};
   line_kernel::LineContext c{};
   if (!line_kernel::make_context(r, &c)) return n;
   for (const Particle& particle : f.particles) {
@@ -256,7 +256,7 @@ const char* srl_kind_name(LineKind kind) {
 // zeta_deg candidates in_lambda in_both exps nonzero replaced resampled ("-":
 // not applicable; resampled: 1 when the step re-placed, as srl_step decides).
 void srl_print(const char* phase, const char* function, const SrlState& s, int k, const char* kind, double lambda_mm,
-               double zeta_deg, int candidates, const SrlWindowCounts* n, int nonzero, int replaced,
+               double zeta_deg, int candidates, const SrlReachCounts* n, int nonzero, int replaced,
                int resampled = -1) {
   std::printf("%s %s %s %d %s %s", phase, function, kSrlScenarios[s.scenario], k, kSrlPoses[s.pose].name, kind);
   if (lambda_mm >= 0) {
@@ -311,7 +311,7 @@ void srl_measure(bool stages, bool list, const SrlState* states) {
         f = predicted;
         g_sink = static_cast<std::int32_t>(weigh_line(r, &f, &workspace, &w)) + w.nonzero;
         if (list) {
-          const SrlWindowCounts n = srl_window_counts(r, predicted);
+          const SrlReachCounts n = srl_reach_counts(r, predicted);
           srl_print("stages", "weigh_line", s, k, srl_kind_name(r.kind), srl_mm(r.lambda), srl_deg(r.zeta),
                     srl_candidates(r.kind), &n, w.nonzero, -1);
         }
@@ -343,7 +343,7 @@ void srl_measure(bool stages, bool list, const SrlState* states) {
           // What the step's weigh saw: the same predict on a copy (the same bits).
           predicted = s.filter;
           (void)predict(kSrlOdometry, &predicted);
-          const SrlWindowCounts n = srl_window_counts(lines[i], predicted);
+          const SrlReachCounts n = srl_reach_counts(lines[i], predicted);
           (void)weigh_line(lines[i], &predicted, &workspace, &w);
           // srl_step's rule: normalize and test the ESS only after a weigh
           // some particle survived.
