@@ -262,10 +262,10 @@ struct WeighResult {
   std::int32_t nonzero;  // particles with a likelihood above 0
 };
 
-// Eq. 4.2.1 for every particle: w_i <- w_i L_i (then rescaled so that the
-// largest weight keeps 31 bits). When every product is 0 the weights are left
-// as they were and result->nonzero is 0: the reset decides. The weights need
-// not be normalized before.
+// Eq. 4.2.1 for every particle: w_i <- w_i L_i, then rescaled by a power of
+// two so that the weights sum into [2^30, 2^31). When every product is 0
+// the weights are left as they were and result->nonzero is 0: the reset
+// decides. The weights need not be normalized before.
 Status weigh_line(const LineReading& reading, ParticleFilter* filter, FilterWorkspace* workspace,
                   WeighResult* result) noexcept;
 Status weigh_landmark(const LandmarkReading& reading, ParticleFilter* filter, FilterWorkspace* workspace,
