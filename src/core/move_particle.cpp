@@ -50,13 +50,11 @@ StepSpread step_spread(const Odometry& o, const FilterParams& p) noexcept {
 }
 
 Pose move_particle(Pose pose, const Odometry& o, const StepNoise& n, const StepSpread& spread) noexcept {
-  // move's 32-bit ranges for any input: positions within kPoseLimit, the
-  // odometry within predict's +-1000 mm, the deviates within gauss_q12's
-  // +-3.5 sd, the translation's sd below 2^16 (4 m).
+  // move's 32-bit ranges for any input (move itself reads the position
+  // within kPoseLimit): the odometry within predict's +-1000 mm, the deviates
+  // within gauss_q12's +-3.5 sd, the translation's sd below 2^16 (4 m).
   const auto limit = [](std::int32_t v, std::int32_t bound) { return v < -bound ? -bound : v > bound ? bound : v; };
   constexpr std::int32_t kNoiseLimit = 14336;  // 3.5 * 4096 > kGaussQuantiles' last entry
-  pose.x = clamp_to_pose_limit(pose.x);
-  pose.y = clamp_to_pose_limit(pose.y);
   const Odometry odometry{limit(o.dx, 1000 * kMmOne), limit(o.dy, 1000 * kMmOne), o.dtheta};
   const StepNoise noise{limit(n.n_x, kNoiseLimit), limit(n.n_y, kNoiseLimit), limit(n.n_theta, kNoiseLimit)};
   const StepSpread bounded{spread.translation_sd < 0 ? 0 : spread.translation_sd > 0xFFFF ? 0xFFFF : spread.translation_sd,
