@@ -45,7 +45,7 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 # Order-only prerequisite that installs what an arch needs (toolchain/setup).
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
-.PHONY: all test asan check-core corpus bench cycles cycles-selftest demo numerics-table plots pictures clean \
+.PHONY: all test asan check-core corpus bench cycles cycles-selftest demo experiments numerics-table plots pictures clean \
   setup-gtest setup-cross setup-bench setup-plots setup-render
 all: build/host/libturf.a build/host/libturf_ref.a build/host/libturf_sim.a build/host/turf
 
@@ -362,6 +362,50 @@ demo: build/host/turf
 	@echo "   landmark readings (docs/examples/walk.jsonl; docs/localization.md); the true end pose is"
 	@echo "   x 391.8 mm, y 119.1 mm, theta 45.0 deg"
 	@build/host/turf localize docs/examples/walk.jsonl
+	@echo "== the closed loop (docs/experiments.md): walk back from (-950, 0, 90) to one's own penalty line"
+	@echo "   (x = 950) past a standing robot; frames rendered at the true pose, walls/lines and robots by"
+	@echo "   the core, SRL on the walls/lines (thesis sec. 6.3, Table 6.3)"
+	@build/host/turf simulate return --condition lines --observe frames --runs 1 --seed 1 -o build/demo/return \
+	  > build/demo/return.json
+	@cat build/demo/return/table.md
+	@echo "   the run as JSON: build/demo/return.json; the field (true path black, estimate red, particle"
+	@echo "   clouds blue, walls/lines seen yellow): build/demo/return/field.png"
+
+# The thesis's task experiments (docs/experiments.md): every table and plot,
+# in both observation modes (about 25 min on 2 cores with -j2).
+EXPERIMENTS_DIR := build/experiments
+RETURN_CONDITIONS := dead-reckoning landmarks lines both
+# $(call return_run,CONDITION,OBSERVE,RUNS[,EXTRA]): one `turf simulate return` into its directory.
+return_dir = $(EXPERIMENTS_DIR)/return-$(1)-$(2)-$(3)$(if $(4),-$(4))
+define return_rule
+$(call return_dir,$(1),$(2),$(3),$(5))/results.json: build/host/turf | setup-plots
+	@mkdir -p $$(@D)
+	build/host/turf simulate return --condition $(1) --observe $(2) --runs $(3) --quiet $(4) -o $$(@D) > /dev/null
+EXPERIMENT_RESULTS += $(call return_dir,$(1),$(2),$(3),$(5))/results.json
+endef
+$(foreach c,$(RETURN_CONDITIONS),$(foreach m,model frames,$(foreach n,10 500,$(eval $(call return_rule,$(c),$(m),$(n))))))
+# Line confusion (Table 6.3's two runs about 1 m off): the thesis's filter and simulator beside the remedies.
+$(eval $(call return_rule,lines,model,500,--kinds unknown --line-reset lenser,thesis))
+$(eval $(call return_rule,lines,model,500,--kinds unknown --line-reset never,unknown-never))
+$(eval $(call return_rule,lines,model,500,--line-reset lenser,known-lenser))
+$(eval $(call return_rule,lines,model,500,--line-reset lenser --line-gate 200,known-lenser-gate200))
+$(eval $(call return_rule,lines,model,500,--line-gate 200,gate200))
+$(eval $(call return_rule,lines,frames,500,--line-reset lenser,known-lenser))
+define avoid_rule
+$(EXPERIMENTS_DIR)/$(1)-$(2)/results.json: build/host/turf
+	@mkdir -p $$(@D)
+	build/host/turf simulate $(1) --observe $(2) --quiet $(3) -o $$(@D) > /dev/null
+EXPERIMENT_RESULTS += $(EXPERIMENTS_DIR)/$(1)-$(2)/results.json
+endef
+$(eval $(call avoid_rule,avoid-lines,model,))
+$(eval $(call avoid_rule,avoid-lines,frames,))
+$(eval $(call avoid_rule,avoid-robots,model,--minutes 240))
+$(eval $(call avoid_rule,avoid-robots,frames,))
+
+experiments: $(EXPERIMENT_RESULTS) | setup-plots
+	@for m in model frames; do gnuplot -e "dir='$(EXPERIMENTS_DIR)'; observe='$$m'; out='docs/figures'" \
+	  docs/plots/return_histogram.gp || exit 1; done
+	@docs/plots/experiments_tables.sh $(EXPERIMENTS_DIR)
 
 clean:
 	rm -rf build

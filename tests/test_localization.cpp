@@ -566,7 +566,7 @@ TEST(Localization, DrawsFromALandmarkReadingReproduceIt) {
 TEST(Localization, ResetRulesReplaceTheDocumentedCounts) {
   Fixture fx;
   FilterParams thesis = kDefaultFilterParams;
-  thesis.reset = ResetRule::thesis;
+  thesis.line_reset = ResetRule::thesis;
   const LineReading r{LineKind::wall, q4(400), Angle{0}};
   ASSERT_EQ(init_uniform(3, thesis, fx.filter.get()), Status::ok);
   std::int32_t replaced = -1;
@@ -584,6 +584,22 @@ TEST(Localization, ResetRulesReplaceTheDocumentedCounts) {
   EXPECT_EQ(replaced, kParticleCount - 100);  // mean / threshold = 1/4
   ASSERT_EQ(reset_from_line(r, WeighResult{65500, best, 100}, fx.filter.get(), &replaced), Status::ok);
   EXPECT_EQ(replaced, 0);
+  // Never: none, even when no particle could have made the reading; each
+  // kind of reading follows its own rule.
+  FilterParams never = kDefaultFilterParams;
+  never.line_reset = ResetRule::never;
+  ASSERT_EQ(init_uniform(3, never, fx.filter.get()), Status::ok);
+  const ParticleFilter before = *fx.filter;
+  ASSERT_EQ(reset_from_line(r, WeighResult{0, 1000, 0}, fx.filter.get(), &replaced), Status::ok);
+  EXPECT_EQ(replaced, 0);
+  EXPECT_EQ(std::memcmp(&before, fx.filter.get(), sizeof before), 0);
+  const LandmarkReading seen{0, q4(900), Angle{0}};
+  ASSERT_EQ(reset_from_landmark(seen, WeighResult{0, 1000, 0}, fx.filter.get(), &replaced), Status::ok);
+  EXPECT_GT(replaced, kParticleCount / 2);  // the landmark's rule (lenser): all but draws outside the field
+  // A rule with no name is refused.
+  FilterParams bad = kDefaultFilterParams;
+  bad.line_reset = static_cast<ResetRule>(7);
+  EXPECT_EQ(check_filter_params(bad), Status::invalid_argument);
 }
 
 // ------------------------------------------------------------------ estimate

@@ -93,6 +93,7 @@ struct Particle {
 enum class ResetRule : std::uint8_t {
   thesis,  // only when every weight is zero: all samples from the reading
   lenser,  // when the mean likelihood is below the threshold, N (1 - mean / threshold) samples
+  never,   // none: a reading that no particle could have made is dropped (the weights stand)
 };
 
 // The filter's parameters; the thesis gives none of these figures
@@ -111,7 +112,7 @@ struct FilterParams {
   std::int32_t landmark_bearing_sd_deg_q16;  // 5 deg
   uq16 landmark_distance_sd;                 // 0.15: 15 % of the distance
   mm_q4 landmark_distance_sd_min;            // 20 mm
-  // Reset.
+  // Reset, after a landmark reading (and after a wall/line reading: line_reset).
   ResetRule reset;
   // Lenser's threshold, as a share of the reading's best possible
   // likelihood (the density at the peak of its best candidate): 0.01.
@@ -127,6 +128,11 @@ struct FilterParams {
   // still (a standing robot's body still sways; without it a cloud that
   // does not move collapses onto one sample): 2 mm. 0 .. 100 mm.
   mm_q4 translation_noise_min;
+  // The reset after a wall/line reading: lenser by default. A line's reading
+  // places a robot anywhere along three (or eleven) lines, so samples drawn
+  // from it can land on the wrong one (thesis sec. 6.3's line confusion);
+  // never keeps the samples (docs/experiments.md measures the three rules).
+  ResetRule line_reset;
 };
 extern const FilterParams kDefaultFilterParams;
 
@@ -316,10 +322,12 @@ Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rn
 Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& params, std::int32_t attempts,
                           Rng* rng, Pose* out) noexcept;
 
-// The reset after a weigh (sec. 4.2): by params.reset, the number n of
-// samples to re-place (ResetRule::thesis: all when weigh found no particle
-// with a likelihood; lenser: N - floor(N mean / threshold) when mean <
-// threshold, with threshold = floor(best * reset_threshold / 2^16)), then
+// The reset after a weigh (sec. 4.2): by params.reset (a landmark) or
+// params.line_reset (a wall/line), the number n of samples to re-place
+// (ResetRule::thesis: all when weigh found no particle with a likelihood;
+// lenser: the same, and N - floor(N mean / threshold) when mean <
+// threshold, with threshold = floor(best * reset_threshold / 2^16); never:
+// none), then
 // that many samples drawn from the reading, each with the mean weight, in
 // the slots (s + floor(k N / n)) mod N, k = 0 .. n-1, for one s =
 // rng_below(N) drawn first: spread evenly over the particles (which

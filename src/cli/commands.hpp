@@ -16,6 +16,7 @@ int robots_command(int argc, char** argv);
 int lines_experiment_command(int argc, char** argv);
 int robots_experiment_command(int argc, char** argv);
 int localize_command(int argc, char** argv);
+int simulate_command(int argc, char** argv);
 
 }  // namespace cli
 }  // namespace turf

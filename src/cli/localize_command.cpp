@@ -322,7 +322,7 @@ int localize_command(int argc, char** argv) {
       }
       ++i;
     } else if (a == "--reset" && i + 1 < argc && parse_choice(argv[i + 1], "thesis", "lenser", &thesis)) {
-      params.reset = thesis ? ResetRule::thesis : ResetRule::lenser;
+      params.reset = params.line_reset = thesis ? ResetRule::thesis : ResetRule::lenser;
       ++i;
     } else if (a == "--replace" && i + 1 < argc && parse_choice(argv[i + 1], "always", "ess", &thesis)) {
       params.replace_below_ess = thesis ? kQ16One : kDefaultFilterParams.replace_below_ess;

@@ -29,6 +29,8 @@ const Command kCommands[] = {
      "the thesis's robot-distance experiment on a corpus: --corpus DIR [--foot pixel|edge] (--help)"},
     {"localize", turf::cli::localize_command,
      "Sensor Resetting Localization over a log of steps, a JSON line each: LOG.jsonl [--seed S] (--help)"},
+    {"simulate", turf::cli::simulate_command,
+     "the thesis's task experiments in closed loop: return|avoid-lines|avoid-robots [--observe model|frames] (--help)"},
 };
 
 int usage(std::FILE* out) {

@@ -4,6 +4,12 @@
 
 namespace turf {
 
+namespace {
+constexpr bool known_rule(ResetRule r) noexcept {
+  return r == ResetRule::thesis || r == ResetRule::lenser || r == ResetRule::never;
+}
+}  // namespace
+
 constexpr FilterParams kDefaultFilterParams = {
     6554,              // translation_noise 0.10 (q16): 10 % of the step's length
     2 * kQ16One,       // rotation_noise: 2 deg a step
@@ -16,6 +22,7 @@ constexpr FilterParams kDefaultFilterParams = {
     8,                 // draw_attempts
     32768,             // replace_below_ess 0.5 (q16): re-place when fewer than 200 samples carry the weight
     2 * kMmOne,        // translation_noise_min: 2 mm
+    ResetRule::lenser,  // line_reset
 };
 
 Status check_filter_params(const FilterParams& p) noexcept {
@@ -24,7 +31,7 @@ Status check_filter_params(const FilterParams& p) noexcept {
                   p.landmark_bearing_sd_deg_q16 >= kQ16One && p.landmark_bearing_sd_deg_q16 <= 90 * kQ16One &&
                   p.landmark_distance_sd > 0 && p.landmark_distance_sd <= kQ16One &&
                   p.landmark_distance_sd_min >= 20 * kMmOne && p.landmark_distance_sd_min <= 1000 * kMmOne &&
-                  (p.reset == ResetRule::thesis || p.reset == ResetRule::lenser) &&
+                  known_rule(p.reset) && known_rule(p.line_reset) &&
                   p.reset_threshold <= kQ16One && p.draw_attempts >= 1 && p.draw_attempts <= 64 &&
                   p.replace_below_ess > 0 && p.replace_below_ess <= kQ16One && p.translation_noise_min >= 0 &&
                   p.translation_noise_min <= 100 * kMmOne;

@@ -13,9 +13,11 @@ namespace {
 // The thesis: all when no particle could have made the reading. Lenser: N (1
 // - mean / threshold) when the mean likelihood is below the threshold, a share
 // of the reading's best likelihood (all when no particle could have made it).
-std::int32_t samples_to_replace(const WeighResult& w, const FilterParams& p) noexcept {
+// Never: none.
+std::int32_t samples_to_replace(const WeighResult& w, ResetRule rule, const FilterParams& p) noexcept {
+  if (rule == ResetRule::never) return 0;
   if (w.nonzero == 0) return kParticleCount;
-  if (p.reset == ResetRule::thesis) return 0;
+  if (rule == ResetRule::thesis) return 0;
   const auto threshold = static_cast<std::uint32_t>((std::uint64_t{w.best} * p.reset_threshold) >> 16);
   if (w.mean >= threshold) return 0;
   // N mean / threshold < N: one division (udiv64_32: no 64-bit division on the target).
@@ -59,7 +61,7 @@ Status reset_from_line(const LineReading& reading, const WeighResult& weigh, Par
   Rng scratch = filter->rng;  // validate the reading without using the generator
   if (draw_from_line(reading, 1, &scratch, &probe) == Status::invalid_argument) return Status::invalid_argument;
   const std::int32_t attempts = filter->params.draw_attempts;
-  return replace_spread(samples_to_replace(weigh, filter->params),
+  return replace_spread(samples_to_replace(weigh, filter->params.line_reset, filter->params),
                        [&](Pose* p) { return draw_from_line(reading, attempts, &filter->rng, p); }, filter, out_replaced);
 }
 
@@ -72,7 +74,7 @@ Status reset_from_landmark(const LandmarkReading& reading, const WeighResult& we
     return Status::invalid_argument;
   }
   const std::int32_t attempts = filter->params.draw_attempts;
-  return replace_spread(samples_to_replace(weigh, filter->params),
+  return replace_spread(samples_to_replace(weigh, filter->params.reset, filter->params),
                        [&](Pose* p) { return draw_from_landmark(reading, filter->params, attempts, &filter->rng, p); },
                        filter, out_replaced);
 }

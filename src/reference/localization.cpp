@@ -298,9 +298,10 @@ void start(std::uint32_t seed, const FilterParams& params, Filter* f) {
 }
 
 // The samples a reading re-places (localization.hpp: reset_from_line).
-int samples_to_replace(const WeighD& w, double best, const FilterParams& p) {
+int samples_to_replace(const WeighD& w, double best, ResetRule rule, const FilterParams& p) {
+  if (rule == ResetRule::never) return 0;
   if (w.nonzero == 0) return kParticleCount;
-  if (p.reset == ResetRule::thesis) return 0;
+  if (rule == ResetRule::thesis) return 0;
   const double threshold = p.reset_threshold / kQ16 * best;
   if (w.mean >= threshold) return 0;
   return kParticleCount - static_cast<int>(std::floor(kParticleCount * w.mean / threshold));
@@ -403,14 +404,14 @@ StepResultD srl_step(const Odometry& odometry, const std::vector<LineReadingD>& 
     for (std::size_t i = 0; i < kN; ++i) l[i] = line_likelihood(f->poses[i], r, Cutoff::exponent16);
     const WeighD w = update(l, f);
     const int attempts = f->params.draw_attempts;
-    replace_spread(samples_to_replace(w, line_best(r), f->params),
+    replace_spread(samples_to_replace(w, line_best(r), f->params.line_reset, f->params),
                   [&](PoseD* p) { return draw_from_line(r, attempts, &f->rng, p); }, f, &result);
   }
   for (const LandmarkReadingD& r : landmarks) {
     for (std::size_t i = 0; i < kN; ++i) l[i] = landmark_likelihood(f->poses[i], r, f->params, Cutoff::exponent16);
     const WeighD w = update(l, f);
     const int attempts = f->params.draw_attempts;
-    replace_spread(samples_to_replace(w, landmark_best(r, f->params), f->params),
+    replace_spread(samples_to_replace(w, landmark_best(r, f->params), f->params.reset, f->params),
                   [&](PoseD* p) { return draw_from_landmark(r, f->params, attempts, &f->rng, p); }, f, &result);
   }
   result.estimate = estimate(f->poses, f->weights);

@@ -25,18 +25,6 @@ Random stream(std::uint64_t seed, std::uint64_t purpose) {
   return r;
 }
 
-HeadAngles head_angles(const CameraState& s) {
-  const auto to_angle = [](double d) {
-    return angle_from_deg_q16(static_cast<std::int32_t>(std::floor(d * 65536.0 + 0.5)));
-  };
-  return HeadAngles{to_angle(s.tilt_deg), to_angle(s.pan_deg), to_angle(s.roll_deg)};
-}
-
-LegHeights leg_heights(const CameraState& s) {
-  const auto q4 = [](double mm) { return static_cast<mm_q4>(std::floor(mm * kMmOne + 0.5)); };
-  return LegHeights{q4(s.legs_mm[0]), q4(s.legs_mm[1]), q4(s.legs_mm[2])};
-}
-
 // The observing camera in the field: rays per image point, and back.
 struct Rig {
   ref::Transform t;  // rTc
@@ -342,6 +330,18 @@ Json camera_json(const CameraState& s) {
 }
 
 }  // namespace
+
+HeadAngles head_angles(const CameraState& s) {
+  const auto to_angle = [](double d) {
+    return angle_from_deg_q16(static_cast<std::int32_t>(std::floor(d * 65536.0 + 0.5)));
+  };
+  return HeadAngles{to_angle(s.tilt_deg), to_angle(s.pan_deg), to_angle(s.roll_deg)};
+}
+
+LegHeights leg_heights(const CameraState& s) {
+  const auto q4 = [](double mm) { return static_cast<mm_q4>(std::floor(mm * kMmOne + 0.5)); };
+  return LegHeights{q4(s.legs_mm[0]), q4(s.legs_mm[1]), q4(s.legs_mm[2])};
+}
 
 RenderSettings RenderSettings::clean() {
   RenderSettings s;

@@ -23,6 +23,9 @@ struct CameraState {
   double tilt_deg = 0, pan_deg = 0, roll_deg = 0;
   std::array<double, 3> legs_mm{{80, 75, 125}};
 };
+// A camera state in the core's formats (q16 degrees, 1/16 mm; rounded to nearest).
+HeadAngles head_angles(const CameraState& s);
+LegHeights leg_heights(const CameraState& s);
 
 // The camera's imperfections, each a named knob (docs/synthetic_camera.md).
 struct RenderSettings {

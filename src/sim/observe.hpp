@@ -1,0 +1,98 @@
+// What the simulated robot perceives in one step (host only): either the
+// thesis's own simulator's readings (`model`, sec. 5.4.1: from the true pose,
+// with the noise of eq. 4.3.12-4.3.13; view.hpp), or a frame rendered at the
+// true pose and the actual head and legs and run through the core's wall/line
+// and robot steps (`frames`: the real pipeline, closed). Landmarks are always
+// modelled: there is no landmark detector (docs/experiments.md).
+#ifndef TURF_SIM_OBSERVE_HPP
+#define TURF_SIM_OBSERVE_HPP
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sim/random.hpp"
+#include "sim/render.hpp"
+#include "sim/world.hpp"
+#include "turf/lines.hpp"
+#include "turf/localization.hpp"
+#include "turf/robots.hpp"
+
+namespace turf {
+namespace sim {
+
+enum class ObserveMode : std::uint8_t { model, frames };
+
+// A wall/line reading and, for the pictures, where it lies on the floor.
+struct SeenLine {
+  LineReading reading;
+  double lambda_mm, zeta_deg;
+  int feature;           // model: the feature read (kFieldLines index); frames: -1
+  double ends_robot[4];  // frames: the segment's floor endpoints (Sigma_robot, mm); model: the visible piece's
+};
+
+// Another robot: the nearest point of its footprint in Sigma_robot (mm).
+struct SeenRobot {
+  double x_mm, y_mm;
+};
+
+struct Percept {
+  std::vector<SeenLine> lines;
+  std::vector<SeenRobot> robots;
+  std::vector<LandmarkReading> landmarks;
+};
+
+// What a behaviour looks for in this step.
+struct Looking {
+  bool lines = false;      // walls and painted lines
+  bool walls = true;       // model: walls are candidates too (else the painted lines only)
+  bool nearest_only = true;  // model: only the nearest visible one (the thesis's one reading a step)
+  bool kinds_known = true;   // model: the reading says wall or line (else unknown, sec. 5.4.2)
+  bool landmarks = false;
+  bool robots = false;
+};
+
+// The modelled readings' figures that the thesis does not give (docs/experiments.md).
+constexpr double kMinVisibleMm = 100.0;      // a wall/line is read when this much of it is in view
+constexpr double kRobotViewRangeMm = 2000.0;  // robots farther than this are not seen
+constexpr double kRobotRangeNoise = 0.05;     // sd of a robot's distance, share of the distance
+constexpr double kRobotBearingNoiseDeg = 2.0;
+constexpr double kLandmarkBandMm = 300.0;     // the height where a landmark's two colours meet
+
+class Observer {
+ public:
+  // frames: rendered with `settings` (the synthetic camera's default noise),
+  // the wall/line step's default rules, the robot step's default foot rule.
+  Observer(ObserveMode mode, const RenderSettings& settings);
+  ~Observer();
+
+  // One step's perception from the true pose and the camera state as read
+  // (the frame is rendered with the encoders' and legs' errors on top).
+  // `others` are the other robots on the field; `rng` draws every noise and
+  // every frame's seed. False when the camera state is impossible.
+  bool look(const Pose& truth, const CameraState& reading, const std::vector<OtherRobot>& others,
+            const Looking& looking, Random* rng, Percept* out);
+
+  ObserveMode mode() const { return mode_; }
+  // The last frame rendered (frames mode), or nullptr.
+  const Frame* last_frame() const;
+
+ private:
+  struct Core;
+  ObserveMode mode_;
+  RenderSettings settings_;
+  std::unique_ptr<Core> core_;
+};
+
+// The modelled readings alone (used by `model`, and for the landmarks of `frames`).
+void model_lines(const Pose& truth, const CameraState& camera, const Looking& looking, Random* rng,
+                 std::vector<SeenLine>* out);
+void model_landmarks(const Pose& truth, const CameraState& camera, const FilterParams& params, Random* rng,
+                     std::vector<LandmarkReading>* out);
+void model_robots(const Pose& truth, const CameraState& camera, const std::vector<OtherRobot>& others, Random* rng,
+                  std::vector<SeenRobot>* out);
+
+}  // namespace sim
+}  // namespace turf
+
+#endif  // TURF_SIM_OBSERVE_HPP

@@ -1,0 +1,206 @@
+#include "sim/return_task.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "sim/view.hpp"
+
+namespace turf {
+namespace sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Estimate {
+  double x, y, theta, sd_x, sd_y, sd_theta;
+};
+
+Estimate estimate_of(const PoseEstimate& e) {
+  return Estimate{e.mean.x / 16.0, e.mean.y / 16.0, angle_to_deg_q16(e.mean.theta) / 65536.0,
+                  e.sd_x / 16.0,   e.sd_y / 16.0,   e.sd_theta_deg_q16 / 65536.0};
+}
+
+Pose pose_of(const turf::Pose& p) { return Pose{p.x / 16.0, p.y / 16.0, angle_to_deg_q16(p.theta) / 65536.0}; }
+
+bool uses_lines(ReturnCondition c) { return c == ReturnCondition::lines || c == ReturnCondition::both; }
+bool uses_landmarks(ReturnCondition c) { return c == ReturnCondition::landmarks || c == ReturnCondition::both; }
+
+}  // namespace
+
+const char* condition_name(ReturnCondition c) {
+  switch (c) {
+    case ReturnCondition::dead_reckoning: return "dead-reckoning";
+    case ReturnCondition::landmarks: return "landmarks";
+    case ReturnCondition::lines: return "lines";
+    case ReturnCondition::both: return "both";
+  }
+  return "?";
+}
+
+bool parse_condition(const std::string& name, ReturnCondition* out) {
+  for (ReturnCondition c : {ReturnCondition::dead_reckoning, ReturnCondition::landmarks, ReturnCondition::lines,
+                            ReturnCondition::both}) {
+    if (name == condition_name(c)) {
+      *out = c;
+      return true;
+    }
+  }
+  return false;
+}
+
+FilterParams simulation_filter_params() {
+  FilterParams p = kDefaultFilterParams;
+  p.line_reset = ResetRule::never;
+  return p;
+}
+
+Command return_behaviour(const Pose& e, bool obstacle, double obstacle_x) {
+  if (obstacle) return side_step(obstacle_x >= 0 ? -1.0 : 1.0);
+  double desired = std::atan2(-e.y_mm, std::max(kGoalX - e.x_mm, 300.0)) * 180.0 / kPi;
+  if (std::fabs(e.y_mm) >= kWallAvoidY) desired = e.y_mm > 0 ? -45.0 : 45.0;
+  const double error = wrap_deg(desired - e.theta_deg);
+  return std::fabs(error) > kMaxSpotTurnDeg ? spot_turn(error) : forward_step(error);
+}
+
+std::uint64_t run_seed(std::uint64_t seed, int run, std::uint64_t purpose) {
+  Random r{seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(run) * 0xD1B54A32D192ED03ull + purpose};
+  return r.next();
+}
+
+bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* error) {
+  *out = ReturnRun{};
+  out->run = run;
+  Random gait_rng{run_seed(o.seed, run, 1)}, sense_rng{run_seed(o.seed, run, 2)}, start_rng{run_seed(o.seed, run, 3)};
+  const Gait gait = draw_gait(o.gait, &gait_rng);
+  const auto filter = std::make_unique<ParticleFilter>();
+  const auto workspace = std::make_unique<FilterWorkspace>();
+  const turf::Pose start{q4_of_mm(kReturnStart.x_mm), q4_of_mm(kReturnStart.y_mm), angle_of_deg(kReturnStart.theta_deg)};
+  const std::uint32_t filter_seed = static_cast<std::uint32_t>(start_rng.next());
+  if (init_gaussian(filter_seed, o.filter, start, q4_of_mm(kStartSdMm), static_cast<std::int32_t>(kStartSdDeg * 65536),
+                    filter.get()) != Status::ok) {
+    *error = "the filter refused its parameters";
+    return false;
+  }
+  PoseEstimate pe{};
+  estimate_pose(*filter, &pe);
+  Estimate e = estimate_of(pe);
+
+  // The truth starts where the samples are centred (sec. 6.3: the samples spread around it).
+  Pose truth = kReturnStart;
+  const std::vector<OtherRobot> others{OtherRobot{kStandingRobot, Team::blue}};
+  Observer observer(o.observe, o.render);
+  bool measuring = false, seen_robot = false;
+  double robot_x = 0, robot_y = 0, robot_age = 0, stood = 0;
+  const int max_steps = static_cast<int>(o.max_seconds / kStepSeconds);
+  // A decision is walked one step late: the walk and the behaviour run
+  // asynchronously, so a stop command still lets one step go (sec. 6.2.1;
+  // the reason the stop rule reads 870 for a line at 950).
+  Command pending = kStand;
+  bool over = false;
+  for (int k = 0; k < max_steps && !over; ++k) {
+    const double t = k * kStepSeconds;
+    // Measurements start once the mean x reaches 0 (sec. 6.3: past the robot).
+    measuring = measuring || e.x >= 0;
+    const bool stop = e.x + e.sd_x > kStopX && (o.stop_max_sd_mm <= 0 || e.sd_x <= o.stop_max_sd_mm);
+    Command decision = kStand;
+    if (stop) {
+      if (!out->stopped) out->t_g_s = t + kStepSeconds;
+      out->stopped = true;
+      // Odometry and walls/lines: the run is over after this step; with
+      // landmarks the robot keeps looking, and walks again if the samples
+      // move back (sec. 6.3), until it has stood kSettledSeconds.
+      stood += kStepSeconds;
+      over = !uses_landmarks(o.condition) || stood >= kSettledSeconds;
+    } else {
+      out->stopped = false;
+      stood = 0;
+      const bool obstacle = seen_robot && robot_age <= kRobotMemorySeconds && robot_y > 0 &&
+                            robot_y < kAvoidAheadMm && std::fabs(robot_x) < kAvoidSideMm;
+      decision = return_behaviour(Pose{e.x, e.y, e.theta}, obstacle, robot_x);
+    }
+    const Command c = pending;
+    pending = decision;
+
+    // The true motion: blocked by the standing robot or a wall.
+    const Pose moved = walk(truth, c, o.gait, gait, &gait_rng);
+    if (footprints_overlap(moved, kStandingRobot)) {
+      ++out->collisions;
+    } else if (!inside_field(q4_of_mm(moved.x_mm), q4_of_mm(moved.y_mm))) {
+      ++out->wall_contacts;
+    } else {
+      truth = moved;
+    }
+    if (seen_robot) {
+      carry_point(c, &robot_x, &robot_y);
+      robot_age += kStepSeconds;
+    }
+
+    // The head (sec. 6.3): t = 25 while measuring landmarks, -10 otherwise;
+    // with both, the two alternate every head period.
+    const bool landmark_phase = measuring && uses_landmarks(o.condition) &&
+                                (o.condition == ReturnCondition::landmarks || head_phase(t) % 2 == 1);
+    CameraState head;
+    head.tilt_deg = landmark_phase ? kLandmarkTiltDeg : kLineTiltDeg;
+    head.pan_deg = scheduled_pan_deg(t);
+    head.legs_mm = posture_legs_mm(c, k);
+    Looking looking;
+    const bool spread_ok = o.line_gate_mm <= 0 || e.sd_x < o.line_gate_mm;
+    looking.lines = measuring && uses_lines(o.condition) && !landmark_phase && spread_ok;
+    // model: the penalty and halfway lines only, as the thesis's simulator (sec. 5.4.2).
+    looking.walls = false;
+    looking.kinds_known = o.model_kinds_known;
+    looking.landmarks = landmark_phase;
+    looking.robots = !landmark_phase;
+    Percept seen;
+    if (!observer.look(truth, head, others, looking, &sense_rng, &seen)) {
+      *error = "impossible camera state";
+      return false;
+    }
+    for (std::size_t r = 0; r < seen.robots.size(); ++r) {  // the nearest robot seen now replaces the memory
+      const SeenRobot& sr = seen.robots[r];
+      if (r == 0 || std::hypot(sr.x_mm, sr.y_mm) < std::hypot(robot_x, robot_y)) robot_x = sr.x_mm, robot_y = sr.y_mm;
+      seen_robot = true;
+      robot_age = 0;
+    }
+
+    StepReadings readings{};
+    std::vector<SeenLine> used;
+    for (const SeenLine& l : seen.lines) {
+      if (readings.line_count == kMaxReadings) break;
+      readings.lines[readings.line_count++] = l.reading;
+      used.push_back(l);
+    }
+    for (const LandmarkReading& l : seen.landmarks) {
+      if (readings.landmark_count < kMaxReadings) readings.landmarks[readings.landmark_count++] = l;
+    }
+    StepResult result{};
+    const Status s = srl_step(odometry_of(c), readings, filter.get(), workspace.get(), &result);
+    if (s != Status::ok && s != Status::domain_error) {
+      *error = std::string("srl_step: ") + status_name(s);
+      return false;
+    }
+    if (s == Status::ok) e = estimate_of(result.estimate);
+    out->resets += result.replaced;
+    out->steps = k + 1;
+    const double off = std::hypot(e.x - truth.x_mm, e.y - truth.y_mm);
+    if (off > kConfusionErrorMm && std::hypot(e.sd_x, e.sd_y) < kConfusionSpreadMm) out->confused = true;
+    if (o.progress) o.progress(k + 1, t + kStepSeconds);
+    if (o.trace) {
+      ReturnStep step{t + kStepSeconds, truth, Pose{e.x, e.y, e.theta}, e.sd_x, e.sd_y, e.sd_theta, c, head,
+                      used, static_cast<int>(seen.landmarks.size()), static_cast<int>(seen.robots.size()),
+                      result.replaced, {}};
+      for (const Particle& p : filter->particles) step.particles.push_back(pose_of(p.pose));
+      out->trace.push_back(std::move(step));
+    }
+  }
+  out->final_x_mm = truth.x_mm;
+  out->final_y_mm = truth.y_mm;
+  out->e_x_mm = truth.x_mm - kGoalX;
+  if (!out->stopped) out->t_g_s = -1;
+  return true;
+}
+
+}  // namespace sim
+}  // namespace turf

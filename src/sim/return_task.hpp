@@ -1,0 +1,109 @@
+// The thesis's localization task in closed loop (sec. 5.4.2 and 6.3, Fig. 5.20,
+// Table 6.3): walk back from the opponent's half to one's own penalty line
+// (x = 950) through the whole of turf: the walker, what it perceives (model or
+// frames), the core's Sensor Resetting Localization, and the thesis's
+// behaviour rules read from the filter's estimate. Host only.
+#ifndef TURF_SIM_RETURN_TASK_HPP
+#define TURF_SIM_RETURN_TASK_HPP
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sim/observe.hpp"
+#include "sim/walker.hpp"
+#include "turf/localization.hpp"
+
+namespace turf {
+namespace sim {
+
+// What the filter is given (sec. 5.4.2): odometry alone, and landmarks, walls/lines or both.
+enum class ReturnCondition : std::uint8_t { dead_reckoning, landmarks, lines, both };
+const char* condition_name(ReturnCondition c);
+bool parse_condition(const std::string& name, ReturnCondition* out);
+
+// The thesis's set-up (sec. 6.3).
+constexpr Pose kReturnStart{-950, 0, 90};
+constexpr double kStartSdMm = 100.0, kStartSdDeg = 10.0;
+constexpr Pose kStandingRobot{0, 0, 90};  // the robot to avoid (Fig. 6.10)
+constexpr double kGoalX = 950.0;
+constexpr double kStopX = 870.0;          // stop when mean x + sd x > 870
+constexpr double kWallAvoidY = 700.0;     // avoid the wall when |mean y| >= 700
+constexpr double kAvoidAheadMm = 500.0, kAvoidSideMm = 300.0;  // L_f, L_s (sec. 6.2.2)
+constexpr double kLandmarkTiltDeg = 25.0, kLineTiltDeg = -10.0;
+// Assumed (docs/experiments.md): a robot seen is remembered this long; a run
+// that stands this long after its last stop is over.
+constexpr double kRobotMemorySeconds = 3.0;
+constexpr double kSettledSeconds = 5.0;
+// Line confusion (Fig. 6.11-6.12): the estimate off by more than this while
+// its spread sqrt(sd_x^2 + sd_y^2) is below kConfusionSpreadMm.
+constexpr double kConfusionErrorMm = 500.0, kConfusionSpreadMm = 100.0;
+
+FilterParams simulation_filter_params();
+
+struct ReturnOptions {
+  ReturnCondition condition = ReturnCondition::lines;
+  ObserveMode observe = ObserveMode::model;
+  std::uint64_t seed = 1;
+  // The thesis's remedy for line confusion (sec. 6.3, b): walls/lines are
+  // weighed only while the spread sqrt(sd_x^2 + sd_y^2) is below this; 0: always.
+  double line_gate_mm = 0;
+  double max_seconds = 600;
+  // model: whether a reading says "line" (true) or "unknown" (false, the
+  // thesis's simulator, sec. 5.4.2). frames: the wall/line step decides.
+  bool model_kinds_known = true;
+  // The stop rule also asks sd x <= this (0: the rule as printed, mean x +
+  // sd x > 870 alone, which a reset spreading the samples over the field
+  // meets anywhere; docs/experiments.md).
+  double stop_max_sd_mm = 300;
+  // The filter: the library's defaults, but a wall/line reading never resets
+  // (ResetRule::never: the remedy for line confusion, docs/experiments.md).
+  FilterParams filter = simulation_filter_params();
+  GaitModel gait;
+  RenderSettings render = RenderSettings::thesis_conditions();
+  bool trace = false;  // keep every step, with its particles (for the pictures)
+  std::function<void(int step, double t_s)> progress;  // called after every step, when set
+};
+
+struct ReturnStep {
+  double t_s;
+  Pose truth, estimate;
+  double sd_x_mm, sd_y_mm, sd_theta_deg;
+  Command command;
+  CameraState head;
+  std::vector<SeenLine> lines;  // the readings weighed in this step
+  int landmarks, robots_seen, replaced;
+  std::vector<Pose> particles;  // trace only
+};
+
+struct ReturnRun {
+  int run = 0;
+  double final_x_mm = 0, final_y_mm = 0, e_x_mm = 0;
+  double t_g_s = -1;     // the time of the last stop; -1 when it never stopped
+  bool stopped = false;  // stopped (and stayed) before max_seconds
+  int resets = 0;        // samples re-placed from readings, over the run
+  bool confused = false; // line confusion seen at some step
+  int collisions = 0;    // steps blocked by the standing robot
+  int wall_contacts = 0; // steps blocked by a wall
+  int steps = 0;
+  std::vector<ReturnStep> trace;
+};
+
+// The walking robot's decision from its estimated pose (sec. 6.3): side-step
+// away from a robot within L_f ahead and L_s aside (obstacle_x > 0: it is on
+// the right); steer off a touch line when |mean y| >= 700; otherwise head for
+// the goal (950, 0), turning on the spot when more than 30 deg off.
+Command return_behaviour(const Pose& estimate, bool obstacle, double obstacle_x);
+
+// One run; deterministic for (options.seed, run). False (with a message) when
+// the filter refuses its set-up or a camera state is impossible.
+bool run_return(const ReturnOptions& options, int run, ReturnRun* out, std::string* error);
+
+// The conditions' streams: independent seeds from (seed, run, purpose).
+std::uint64_t run_seed(std::uint64_t seed, int run, std::uint64_t purpose);
+
+}  // namespace sim
+}  // namespace turf
+
+#endif  // TURF_SIM_RETURN_TASK_HPP
