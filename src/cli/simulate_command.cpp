@@ -159,7 +159,7 @@ std::string return_table(const Options& o, const std::vector<sim::ReturnRun>& ru
   }
   md += "| mean | " + fmt(s.e_x.mean(), 0) + " | " + fmt(s.t_g.mean(), 1) + " |\n\n";
   md += "condition " + o.condition + ", observe " + observe_name(o.observe) + ", " + std::to_string(runs.size()) +
-        " runs: mean |e_X| " + fmt(s.abs_e_x.mean(), 0) + " mm, sd e_X " + fmt(s.e_x.sd(), 0) +
+        (runs.size() == 1 ? " run" : " runs") + ": mean |e_X| " + fmt(s.abs_e_x.mean(), 0) + " mm, sd e_X " + fmt(s.e_x.sd(), 0) +
         " mm, within +-50 mm " + percent(s.within_50, static_cast<int>(runs.size())) + ", worst |e_X| " +
         fmt(s.worst, 0) + " mm, line confusions " + std::to_string(s.confusions) + "\n";
   return md;
