@@ -372,7 +372,7 @@ demo: build/host/turf
 	@echo "   clouds blue, walls/lines seen yellow): build/demo/return/field.png"
 
 # The thesis's task experiments (docs/experiments.md): every table and plot,
-# in both observation modes (about 25 min on 2 cores with -j2).
+# in both observation modes (about 45 min on 2 cores with -j2).
 EXPERIMENTS_DIR := build/experiments
 RETURN_CONDITIONS := dead-reckoning landmarks lines both
 # $(call return_run,CONDITION,OBSERVE,RUNS[,EXTRA]): one `turf simulate return` into its directory.
@@ -385,12 +385,13 @@ EXPERIMENT_RESULTS += $(call return_dir,$(1),$(2),$(3),$(5))/results.json
 endef
 $(foreach c,$(RETURN_CONDITIONS),$(foreach m,model frames,$(foreach n,10 500,$(eval $(call return_rule,$(c),$(m),$(n))))))
 # Line confusion (Table 6.3's two runs about 1 m off): the thesis's filter and simulator beside the remedies.
-$(eval $(call return_rule,lines,model,500,--kinds unknown --line-reset lenser,thesis))
+$(eval $(call return_rule,lines,model,500,--kinds unknown --line-reset thesis,thesis))
+$(eval $(call return_rule,lines,model,500,--kinds unknown --line-reset lenser,unknown-lenser))
+$(eval $(call return_rule,lines,model,500,--line-reset thesis,known-thesis))
 $(eval $(call return_rule,lines,model,500,--kinds unknown --line-reset never,unknown-never))
 $(eval $(call return_rule,lines,model,500,--line-reset lenser,known-lenser))
 $(eval $(call return_rule,lines,model,500,--line-reset lenser --line-gate 200,known-lenser-gate200))
 $(eval $(call return_rule,lines,model,500,--line-gate 200,gate200))
-$(eval $(call return_rule,lines,frames,500,--line-reset lenser,known-lenser))
 define avoid_rule
 $(EXPERIMENTS_DIR)/$(1)-$(2)/results.json: build/host/turf
 	@mkdir -p $$(@D)
