@@ -28,7 +28,7 @@ struct SeenLine {
   LineReading reading;
   double lambda_mm, zeta_deg;
   int feature;           // model: the feature read (kFieldLines index); frames: -1
-  double ends_robot[4];  // frames: the segment's floor endpoints (Sigma_robot, mm); model: the visible piece's
+  double ends_robot[4];  // Sigma_robot, mm: frames, the segment's floor endpoints; model, the feature's in-field segment
 };
 
 // Another robot: the nearest point of its footprint in Sigma_robot (mm).
