@@ -39,7 +39,7 @@ void path(Canvas* canvas, const std::vector<sim::Pose>& poses, Rgb c) {
 
 // A pose's marker: a dot and a short stroke along its heading.
 void marker(Canvas* canvas, const sim::Pose& p, Rgb c) {
-  const double a = p.theta_deg * 3.14159265358979323846 / 180.0;
+  const double a = p.theta_deg * sim::kPi / 180.0;
   canvas->fill_rect(static_cast<int>(px(p.x_mm)) - 3, static_cast<int>(py(p.y_mm)) - 3,
                     static_cast<int>(px(p.x_mm)) + 3, static_cast<int>(py(p.y_mm)) + 3, c);
   canvas->line(px(p.x_mm), py(p.y_mm), px(p.x_mm + 150 * std::cos(a)), py(p.y_mm + 150 * std::sin(a)), 2.0, c);

@@ -12,7 +12,6 @@ namespace sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Where the avoidance experiments start: between the halfway line (x = 0)
 // and penalty line 2 (x = 950), sec. 6.2.1.
@@ -157,13 +156,6 @@ Command line_decision(const Percept& seen, double within_mm, Agent* a, bool* sto
   return *stopped ? kStand : walking_decision(a);
 }
 
-// n . p - rho of feature j: the signed distance to its centre line.
-double signed_distance(int j, double x, double y) {
-  const FieldLine& f = kFieldLines[j];
-  const double kappa = f.kappa.signed_bam() * (2.0 * kPi / 4294967296.0);
-  return -std::sin(kappa) * x + std::cos(kappa) * y - f.rho / 65536.0;
-}
-
 double footprint_gap(const Pose& a, const Pose& b) {
   if (footprints_overlap(a, b)) return 0;
   double gap = 1e300;
@@ -188,7 +180,7 @@ int feet_out(const Pose& p, int j, double side) {
   for (const auto& f : kRobotFeet) {
     double x = 0, y = 0;
     robot_to_field(p, f[0], f[1], &x, &y);
-    n += side * signed_distance(j, x, y) < -kLineHalfWidth;
+    n += side * signed_distance_mm(j, x, y) < -kLineHalfWidth;
   }
   return n;
 }
@@ -240,7 +232,7 @@ bool run_avoid_lines(const AvoidOptions& o, LineAvoidance* out, std::string* err
       double lambda = 0, zeta = 0;
       line_from_pose(a.truth, j, &lambda, &zeta);
       if (!e.active && d < kEncounterMm && std::fabs(zeta) < 60) {
-        e = Encounter{true, false, signed_distance(j, a.truth.x_mm, a.truth.y_mm) >= 0 ? 1.0 : -1.0};
+        e = Encounter{true, false, signed_distance_mm(j, a.truth.x_mm, a.truth.y_mm) >= 0 ? 1.0 : -1.0};
         ++(wall ? out->wall_encounters : out->line_encounters);
       }
       if (!e.active) continue;

@@ -13,7 +13,6 @@ namespace sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double bearing_deg(double xr, double yr) { return std::atan2(-xr, yr) * 180.0 / kPi; }
 

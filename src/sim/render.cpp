@@ -12,7 +12,6 @@ namespace sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kFront = 1.0;  // mm: what counts as in front of the lens
 
 double rad(double deg) { return deg * kPi / 180.0; }

@@ -11,7 +11,6 @@ namespace sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Estimate {
   double x, y, theta, sd_x, sd_y, sd_theta;

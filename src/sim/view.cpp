@@ -10,7 +10,6 @@ namespace sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double rad(double deg) { return deg * kPi / 180.0; }
 
@@ -22,15 +21,6 @@ constexpr HalfPlane kFieldHalfPlanes[] = {
     {1, 0, 1400}, {-1, 0, 1400}, {0, 1, 900}, {0, -1, 900},
     {1, 1, 2000}, {1, -1, 2000}, {-1, 1, 2000}, {-1, -1, 2000},
 };
-
-// Feature index's line as n . p = rho with n = (-sin kappa, cos kappa).
-void line_of(int index, double* nx, double* ny, double* rho) {
-  const FieldLine& f = kFieldLines[index];
-  const double kappa = f.kappa.signed_bam() * (2.0 * kPi / 4294967296.0);
-  *nx = -std::sin(kappa);
-  *ny = std::cos(kappa);
-  *rho = f.rho / 65536.0;
-}
 
 // A footprint in its robot's frame (world.hpp's parts: legs, body, head).
 constexpr double kFootprintX0 = -55, kFootprintX1 = 55, kFootprintY0 = -160, kFootprintY1 = 90;
@@ -46,7 +36,7 @@ void footprint_corners(const Pose& r, double (&x)[4], double (&y)[4]) {
 
 FloorSegment feature_segment(int index) {
   double nx = 0, ny = 0, rho = 0;
-  line_of(index, &nx, &ny, &rho);
+  field_line_normal(kFieldLines[index], &nx, &ny, &rho);
   // p(s) = rho n + s d, d = (ny, -nx) along the line; clipped by every
   // half-plane (a wall's own line lies on its boundary: a tolerance keeps it).
   const double dx = ny, dy = -nx;
@@ -64,7 +54,7 @@ FloorSegment feature_segment(int index) {
 
 void line_from_pose(const Pose& pose, int index, double* lambda_mm, double* zeta_deg) {
   double nx = 0, ny = 0, rho = 0;
-  line_of(index, &nx, &ny, &rho);
+  field_line_normal(kFieldLines[index], &nx, &ny, &rho);
   // The foot of the perpendicular from the robot (eq. 4.3.3-4.3.4), then in
   // the robot frame (eq. 4.3.7-4.3.8).
   const double off = rho - (nx * pose.x_mm + ny * pose.y_mm);
@@ -146,6 +136,12 @@ bool footprints_overlap(const Pose& a, const Pose& b) {
     }
   }
   return true;
+}
+
+double signed_distance_mm(int index, double x, double y) {
+  double nx = 0, ny = 0, rho = 0;
+  field_line_normal(kFieldLines[index], &nx, &ny, &rho);
+  return nx * x + ny * y - rho;
 }
 
 double distance_to_feature_mm(int index, double x, double y) {

@@ -60,6 +60,10 @@ void footprint_outline_point(const Pose& robot, int k, double* x, double* y);
 // Whether two robots' footprints overlap (they touch).
 bool footprints_overlap(const Pose& a, const Pose& b);
 
+// n . p - rho of feature `index` (field_line_normal): the signed distance
+// (mm) from a field point to its centre line.
+double signed_distance_mm(int index, double x_mm, double y_mm);
+
 // Distance (mm) from a field point to the nearest point of the in-field
 // part of feature `index` (0 when on it).
 double distance_to_feature_mm(int index, double x_mm, double y_mm);

@@ -11,19 +11,10 @@ namespace sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kNoHit = 1e300;
 
 double rad(double deg) { return deg * kPi / 180.0; }
 double mm16(std::int32_t v) { return v / 65536.0; }
-
-// n . p = rho of field line j, with n = (-sin kappa, cos kappa).
-void line_of(const FieldLine& f, double* nx, double* ny, double* rho) {
-  const double kappa = f.kappa.signed_bam() * (2.0 * kPi / 4294967296.0);
-  *nx = -std::sin(kappa);
-  *ny = std::cos(kappa);
-  *rho = mm16(f.rho);
-}
 
 // Where a x + b y = c meets d x + e y = f.
 Vec3 meet(double a, double b, double c, double d, double e, double f) {
@@ -32,6 +23,13 @@ Vec3 meet(double a, double b, double c, double d, double e, double f) {
 }
 
 }  // namespace
+
+void field_line_normal(const FieldLine& f, double* nx, double* ny, double* rho) {
+  const double kappa = f.kappa.signed_bam() * (2.0 * kPi / 4294967296.0);
+  *nx = -std::sin(kappa);
+  *ny = std::cos(kappa);
+  *rho = mm16(f.rho);
+}
 
 const RobotPart kRobotPartsGeometry[kRobotParts] = {
     {-45, 45, -160, 30, 70, 140, Material::robot_body, true},       // body
@@ -62,7 +60,7 @@ World::World(const SceneSpec& spec) : spec_(spec) {
   const int order[8] = {0, 5, 2, 6, 1, 7, 3, 4};
   for (int k : order) {
     double nx = 0, ny = 0, rho = 0;
-    line_of(kFieldLines[k], &nx, &ny, &rho);
+    field_line_normal(kFieldLines[k], &nx, &ny, &rho);
     if (rho < 0) {  // make the normal point away from the centre
       nx = -nx;
       ny = -ny;
@@ -94,7 +92,7 @@ World::World(const SceneSpec& spec) : spec_(spec) {
     for (const FieldLine& f : kFieldLines) {
       if (f.kind != FeatureKind::line) continue;
       Strip s{};
-      line_of(f, &s.nx, &s.ny, &s.rho);
+      field_line_normal(f, &s.nx, &s.ny, &s.rho);
       s.half_width = mm16(kPaintedLineWidth) / 2.0;
       strips_.push_back(s);
     }

@@ -9,8 +9,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "turf/field.hpp"
+
 namespace turf {
 namespace sim {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Field line f as n . p = rho (mm) with n = (-sin kappa, cos kappa).
+void field_line_normal(const FieldLine& f, double* nx, double* ny, double* rho);
 
 struct Vec3 {
   double x, y, z;
