@@ -45,7 +45,7 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 # Order-only prerequisite that installs what an arch needs (toolchain/setup).
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
-.PHONY: all test asan check-core corpus bench cycles cycles-selftest demo experiments numerics-table plots pictures clean \
+.PHONY: all test asan check-core corpus size install uninstall bench cycles cycles-selftest demo experiments numerics-table plots pictures clean \
   setup-gtest setup-cross setup-bench setup-plots setup-render
 all: build/host/libturf.a build/host/libturf_ref.a build/host/libturf_sim.a build/host/turf
 
@@ -92,6 +92,50 @@ build/$(1)/turf_tests: $(call objs,$(1),$(TEST_SRC)) build/$(1)/libturf_sim.a bu
 endef
 $(foreach a,$(ARCHS),$(eval $(call arch_rules,$(a))))
 
+# ------------------------------------------------------------ the target program
+# src/target/firmware.cpp: static, linked by the C compiler driver (no
+# libstdc++), every object static, the heap closed from main() on; the same
+# source built for the host gives the bytes it must match (tests/target/run).
+FIRMWARE_SRC := src/target/firmware.cpp src/target/no_heap.cpp
+FIRMWARE_CXXFLAGS := $(CXXSTD) -O2 $(WARNINGS) -fno-exceptions -fno-rtti -fno-asynchronous-unwind-tables \
+  -fno-threadsafe-statics -Iinclude -Isrc -I.
+CC_host := gcc
+CC_mipsel := mipsel-linux-gnu-gcc
+CC_mips := mips-linux-gnu-gcc
+define firmware_rules
+build/$(1)/src/target/%.o: src/target/%.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
+	@mkdir -p $$(@D)
+	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(FIRMWARE_CXXFLAGS) -MMD -MP -c $$< -o $$@
+build/$(1)/turf_firmware: $(call objs,$(1),$(FIRMWARE_SRC)) build/$(1)/libturf.a
+	$$(CC_$(1)) $$(TARGET_FLAGS_$(1)) -o $$@ $$^ $$(LDFLAGS_$(1)) -Wl,-Map=$$@.map
+-include $(patsubst %.o,%.d,$(call objs,$(1),$(FIRMWARE_SRC)))
+endef
+$(foreach a,host mipsel mips,$(eval $(call firmware_rules,$(a))))
+FIRMWARES := $(foreach a,host mipsel mips,build/$(a)/turf_firmware)
+
+# The memory report (docs/embedding.md): code, static RAM and the stack bound
+# of the target program against their budgets, the stack also measured under
+# qemu over every corpus frame (watermark). check-core first: the stack bound
+# rests on its proof that the core calls nothing outside itself.
+SIZE_REPORT = toolchain/check-core $(call objs,mipsel,$(CORE_SRC)) >/dev/null && \
+  stack=$$(toolchain/qemu-run mipsel build/mipsel/turf_firmware --watermark < build/corpus.pack 2>&1 >/dev/null | \
+    sed -n 's/.*stack: \([0-9]*\) bytes.*/\1/p') && \
+  toolchain/memory-report build/mipsel/turf_firmware build/mipsel/turf_firmware.map build/mipsel/src/core $$stack
+size: build/mipsel/turf_firmware build/corpus.pack
+	@$(SIZE_REPORT)
+
+# ------------------------------------------------------------ install
+# make install [TARGET=host|mipsel|mips] PREFIX=DIR: the headers, the
+# target's libturf.a and turf.pc (toolchain/install; docs/embedding.md);
+# make uninstall with the same TARGET and PREFIX removes exactly those files.
+TARGET ?= host
+PREFIX ?= /usr/local
+TURF_VERSION := 0.11.0
+install: $(if $(filter host mipsel mips,$(TARGET)),build/$(TARGET)/libturf.a)
+	@toolchain/install install $(TARGET) $(PREFIX) $(TURF_VERSION)
+uninstall:
+	@toolchain/install uninstall $(TARGET) $(PREFIX)
+
 # ------------------------------------------------------------ host tools
 build/host/turf: $(call objs,host,$(CLI_SRC)) build/host/libturf_sim.a build/host/libturf_ref.a build/host/libturf.a
 	$(CXX_host) -o $@ $^ -lpng
@@ -130,10 +174,14 @@ CYCLES_SELFTEST = toolchain/selftest/run build/mipsel/selftest/cycles_selftest
 
 # Everything is built first (in parallel with -j), then the checks run in order.
 test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftest build/host/cyclecount \
-    build/host/turf $(foreach a,$(ARCHS),build/$(a)/turf_tests) build/corpus/index.json build/corpus-clean/index.json
+    build/host/turf $(foreach a,$(ARCHS),build/$(a)/turf_tests) build/corpus/index.json build/corpus-clean/index.json \
+    $(FIRMWARES) build/corpus.pack
 	@$(CHECK_CORE)
 	@$(CYCLES_SELFTEST)
 	@tests/cli/run build/host/turf
+	@tests/target/run build/corpus.pack $(FIRMWARES)
+	@tests/install/run build/corpus/table51_d100_p+00_t-15.pam
+	@$(SIZE_REPORT)
 	@toolchain/run-tests $(foreach a,$(ARCHS),$(a) build/$(a)/turf_tests)
 
 # The host suite alone under the sanitizers.
@@ -185,7 +233,10 @@ LINES_REF_STRIDE := 100
 # which the core finds a robot (bench/robots_cycles; about 30 s traced).
 ROBOTS_STRIDE := 10
 
-cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/corpus.pack
+# One call a frame: every FRAME_STRIDE-th corpus frame (about 2 min traced).
+FRAME_STRIDE := 10
+
+cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/corpus.pack build/mipsel/turf_firmware
 	@echo "== VR4300 cycles per call of the numerics, each over its test grid (build/mipsel/cycle_harness)"
 	@$(call numerics_cycles,)
 	@echo "== VR4300 cycles per call of the camera geometry (thesis head-angle grid, Table 3.1 postures)"
@@ -196,6 +247,10 @@ cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/c
 	@bench/robots_cycles build/mipsel/cycle_harness build/corpus.pack $(ROBOTS_STRIDE)
 	@echo "== VR4300 cycles per call of the localization step and its stages (SRL states; bench/srl_cycles)"
 	@bench/srl_cycles build/mipsel/cycle_harness
+	@echo "== VR4300 cycles of one call a frame, process_frame, and its stages (build/mipsel/turf_firmware; bench/frame_cycles)"
+	@bench/frame_cycles build/mipsel/turf_firmware build/corpus.pack $(FRAME_STRIDE) 2>/dev/null
+	@echo "== memory of the core on the target (make size)"
+	@$(SIZE_REPORT) 2>/dev/null
 
 numerics-table: build/host/turf build/mipsel/cycle_harness build/host/cyclecount
 	@$(call numerics_cycles,--format tsv) > build/numerics-cycles.tsv

@@ -11,6 +11,8 @@
 //   the side file's doubles), int32 legs h1, h2, h3 (mm_q4, same rounding),
 //   int32 camera kind (0 pinhole, 1 thesis), then the four planes Y, U, V, C
 //   (88 x 60 bytes each, row-major): sizeof(Frame) bytes.
+// The target program (src/target/firmware.cpp) reads the same records from
+// its standard input.
 #ifndef TURF_BENCH_FRAME_PACK_HPP
 #define TURF_BENCH_FRAME_PACK_HPP
 
@@ -42,6 +44,18 @@ inline void put_u32(std::uint8_t* p, std::uint32_t v) {
 }
 inline std::uint32_t get_u32(const std::uint8_t* p) {
   return std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24;
+}
+
+// A record's camera reading (its first 4 kFramePackStateWords bytes) into
+// *out; the frame's bytes follow it in the record.
+inline void decode_state(const std::uint8_t* state, PackedFrame* out) {
+  std::int32_t v[kFramePackStateWords];
+  for (std::uint32_t i = 0; i < kFramePackStateWords; ++i) v[i] = static_cast<std::int32_t>(get_u32(state + 4 * i));
+  out->tilt_q16 = v[0];
+  out->pan_q16 = v[1];
+  out->roll_q16 = v[2];
+  out->legs = LegHeights{v[3], v[4], v[5]};
+  out->kind = v[6] == 1 ? CameraKind::thesis : CameraKind::pinhole;
 }
 
 // Reads frames by index (stdio only: no allocation beyond stdio's buffer).
@@ -84,13 +98,7 @@ class FramePack {
         std::fread(&out->frame, 1, sizeof(Frame), file_) != sizeof(Frame)) {
       return false;
     }
-    std::int32_t v[kFramePackStateWords];
-    for (std::uint32_t i = 0; i < kFramePackStateWords; ++i) v[i] = static_cast<std::int32_t>(get_u32(state + 4 * i));
-    out->tilt_q16 = v[0];
-    out->pan_q16 = v[1];
-    out->roll_q16 = v[2];
-    out->legs = LegHeights{v[3], v[4], v[5]};
-    out->kind = v[6] == 1 ? CameraKind::thesis : CameraKind::pinhole;
+    decode_state(state, out);
     return true;
   }
 

@@ -17,27 +17,16 @@
 
 #include "corpus_files.hpp"
 #include "reference/numerics_grid.hpp"
+#include "target/digest.hpp"
 #include "turf/lines.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
+#include "turf/process_frame.hpp"
 #include "turf/robots.hpp"
 #include "turf/tables.hpp"
 
 namespace turf {
 namespace {
-
-// FNV-1a over 32-bit words, byte order fixed (little-endian) so that the
-// digest is a property of the values, not of the machine.
-struct Digest {
-  std::uint64_t h = 1469598103934665603ull;
-  void add(std::uint32_t v) {
-    for (int i = 0; i < 4; ++i) {
-      h ^= (v >> (8 * i)) & 0xFFu;
-      h *= 1099511628211ull;
-    }
-  }
-  void add(std::int32_t v) { add(static_cast<std::uint32_t>(v)); }
-};
 
 struct Golden {
   const char* name;
@@ -242,6 +231,58 @@ std::uint64_t digest_srl() {
   return d.h;
 }
 
+// One call a frame over the same frames, one filter carried through them
+// (fixed odometry, a landmark every third frame): every result and the
+// particles at the end.
+std::uint64_t digest_process_frame() {
+  std::vector<std::string> names;
+  std::string error;
+  if (!testing::corpus_names(testing::kCorpusDir, &names, &error)) return 0;
+  Digest d;
+  auto filter = std::make_unique<ParticleFilter>();
+  auto w = std::make_unique<FrameWorkspace>();
+  auto r = std::make_unique<FrameResult>();
+  auto file = std::make_unique<testing::CorpusFile>();
+  if (init_uniform(11, kDefaultFilterParams, filter.get()) != Status::ok) return 0;
+  std::int32_t step = 0;
+  for (std::size_t i = 0; i < names.size(); i += 50, ++step) {
+    if (!testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) return 0;
+    FrameSettings settings{};
+    (void)make_frame_settings(file->kind, &settings);
+    FrameInput in{};
+    in.head = testing::reading_head(file->reading);
+    in.legs = testing::reading_legs(file->reading);
+    in.odometry = Odometry{0, 60 * kMmOne, angle_from_deg(step % 2 == 0 ? 5 : -5)};
+    if (step % 3 == 0) in.landmarks[in.landmark_count++] = LandmarkReading{step % kLandmarkCount, 800 * kMmOne, angle_from_deg(-20)};
+    d.add(static_cast<std::uint32_t>(process_frame(file->frame, in, settings, filter.get(), w.get(), r.get())));
+    d.add(static_cast<std::uint32_t>(r->camera));
+    d.add(r->lines.count);
+    d.add(r->robots.count);
+    for (int k = 0; k < r->robots.count; ++k) {
+      d.add(r->robots.observations[k].position.x);
+      d.add(r->robots.observations[k].position.y);
+    }
+    d.add(r->readings.line_count);
+    for (int k = 0; k < r->readings.line_count; ++k) {
+      d.add(static_cast<std::uint32_t>(r->readings.lines[k].kind));
+      d.add(r->readings.lines[k].lambda);
+      d.add(r->readings.lines[k].zeta.bam);
+    }
+    const PoseEstimate& e = r->step.estimate;
+    for (const std::int32_t v : {e.mean.x, e.mean.y, static_cast<std::int32_t>(e.mean.theta.bam), e.sd_x, e.sd_y,
+                                 e.sd_theta_deg_q16, r->step.replaced, r->step.rejected}) {
+      d.add(v);
+    }
+  }
+  for (const Particle& p : filter->particles) {
+    d.add(p.pose.x);
+    d.add(p.pose.y);
+    d.add(p.pose.theta.bam);
+    d.add(p.weight);
+  }
+  return d.h;
+}
+
 const Golden kGolden[] = {
     {"sincos_q30", digest_sincos, 0x349031de6cbc5fa4ull},
     {"atan2_angle", digest_atan2, 0x6f581003c23bf1f7ull},
@@ -253,6 +294,7 @@ const Golden kGolden[] = {
     {"extract_lines", digest_lines, 0x1930ed3e9b295de4ull},
     {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
     {"srl", digest_srl, 0xc4c274adfbbd83dcull},
+    {"process_frame", digest_process_frame, 0x65b4317c1ec65336ull},
 };
 
 // The corpus frames the extract_lines digest is over.

@@ -182,6 +182,9 @@ struct Odometry {
   mm_q4 dx, dy;
   Angle dtheta;
 };
+constexpr bool odometry_in_range(const Odometry& o) noexcept {
+  return o.dx >= -1000 * kMmOne && o.dx <= 1000 * kMmOne && o.dy >= -1000 * kMmOne && o.dy <= 1000 * kMmOne;
+}
 
 // The spread of one step's gait noise (FilterParams): the translation's sd
 // s_t = max(round(translation_noise * |(dx, dy)|), translation_noise_min)
@@ -372,6 +375,11 @@ struct StepReadings {
 // 100 m: then no particle could have made it either, and nothing changes)
 // is counted in `rejected`. The estimate's domain_error (weights summing to 0
 // or headings cancelling exactly, never seen) comes after the step was taken.
+// The readings srl_step takes: counts in 0 .. kMaxReadings, every line
+// reading of a named kind with lambda >= 0, every landmark of kLandmarks with
+// a distance > 0. Statuses: ok, invalid_argument.
+Status check_step_readings(const StepReadings& readings, const FilterParams& params) noexcept;
+
 struct StepResult {
   PoseEstimate estimate;
   std::int32_t replaced;  // samples re-placed from readings in this step

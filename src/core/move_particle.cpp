@@ -63,10 +63,7 @@ Pose move_particle(Pose pose, const Odometry& o, const StepNoise& n, const StepS
 }
 
 Status predict(const Odometry& odometry, ParticleFilter* filter) noexcept {
-  if (filter == nullptr || odometry.dx < -1000 * kMmOne || odometry.dx > 1000 * kMmOne ||
-      odometry.dy < -1000 * kMmOne || odometry.dy > 1000 * kMmOne) {
-    return Status::invalid_argument;
-  }
+  if (filter == nullptr || !odometry_in_range(odometry)) return Status::invalid_argument;
   const StepSpread spread = step_spread(odometry, filter->params);
   Rng rng = filter->rng;  // in registers: the particles' stores cannot alias it
   for (Particle& p : filter->particles) {

@@ -2,27 +2,11 @@
 // each reading weighed, normalized, re-placed and reset; then the estimate.
 #include <cstdint>
 
-#include "landmark_kernel.hpp"
-#include "line_kernel.hpp"
 #include "turf/localization.hpp"
 
 namespace turf {
 
 namespace {
-
-bool readings_valid(const StepReadings& r, const FilterParams& params) noexcept {
-  if (r.line_count < 0 || r.line_count > kMaxReadings || r.landmark_count < 0 || r.landmark_count > kMaxReadings) {
-    return false;
-  }
-  for (std::int32_t i = 0; i < r.line_count; ++i) {
-    if (!line_kernel::valid(r.lines[i])) return false;
-  }
-  for (std::int32_t i = 0; i < r.landmark_count; ++i) {
-    landmark_kernel::LandmarkContext c{};
-    if (!landmark_kernel::make_context(r.landmarks[i], params, &c)) return false;
-  }
-  return true;
-}
 
 // After a weigh: normalize, and re-place when too few samples carry the
 // weight; nothing when no particle could have made the reading (then the
@@ -38,7 +22,7 @@ void update(const WeighResult& w, ParticleFilter* f, FilterWorkspace* ws) noexce
 Status srl_step(const Odometry& odometry, const StepReadings& readings, ParticleFilter* filter,
                 FilterWorkspace* workspace, StepResult* out) noexcept {
   if (filter == nullptr || workspace == nullptr || out == nullptr ||
-      check_filter_params(filter->params) != Status::ok || !readings_valid(readings, filter->params)) {
+      check_filter_params(filter->params) != Status::ok || check_step_readings(readings, filter->params) != Status::ok) {
     return Status::invalid_argument;
   }
   const Status predicted = predict(odometry, filter);

@@ -1,0 +1,232 @@
+// One call a frame (process_frame.hpp): the same results as the stages
+// called alone, every refusal changes nothing, a failed camera still walks.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "corpus_files.hpp"
+#include "turf/process_frame.hpp"
+
+namespace turf {
+namespace {
+
+struct Fixture {
+  FrameSettings settings{};
+  ParticleFilter filter{};
+  FrameWorkspace workspace{};
+  FrameResult result{};
+  Frame frame{};
+};
+
+std::unique_ptr<Fixture> make_fixture() {
+  auto f = std::make_unique<Fixture>();
+  EXPECT_EQ(make_frame_settings(CameraKind::pinhole, &f->settings), Status::ok);
+  EXPECT_EQ(init_uniform(7, kDefaultFilterParams, &f->filter), Status::ok);
+  return f;
+}
+
+FrameInput input_for(const testing::CorpusFile& file, std::int32_t step) {
+  FrameInput in{};
+  in.head = testing::reading_head(file.reading);
+  in.legs = testing::reading_legs(file.reading);
+  in.odometry = Odometry{3 * kMmOne, 50 * kMmOne, angle_from_deg(step % 2 == 0 ? 4 : -4)};
+  if (step % 3 == 0) in.landmarks[in.landmark_count++] = LandmarkReading{step % kLandmarkCount, 900 * kMmOne, angle_from_deg(10)};
+  return in;
+}
+
+bool same_particles(const ParticleFilter& a, const ParticleFilter& b) {
+  for (int i = 0; i < kParticleCount; ++i) {
+    const Particle& p = a.particles[i];
+    const Particle& q = b.particles[i];
+    if (p.pose.x != q.pose.x || p.pose.y != q.pose.y || p.pose.theta.bam != q.pose.theta.bam || p.weight != q.weight) {
+      return false;
+    }
+  }
+  return a.rng.s[0] == b.rng.s[0] && a.rng.s[3] == b.rng.s[3] && a.resets == b.resets;
+}
+
+TEST(ProcessFrame, GivesWhatTheStagesCalledAloneGive) {
+  std::vector<std::string> names;
+  std::string error;
+  ASSERT_TRUE(testing::corpus_names(testing::kCorpusDir, &names, &error)) << error;
+  auto one = make_fixture();
+  auto alone = make_fixture();  // the same filter, stepped by the stages one by one
+  auto lines = std::make_unique<LineWorkspace>();
+  auto robots = std::make_unique<RobotWorkspace>();
+  auto filter_ws = std::make_unique<FilterWorkspace>();
+  auto robot_result = std::make_unique<RobotResult>();
+  auto file = std::make_unique<testing::CorpusFile>();
+  int frames = 0, with_lines = 0, with_robots = 0;
+  for (std::size_t i = 0; i < names.size(); i += static_cast<std::size_t>(40 * testing::corpus_stride())) {
+    ASSERT_TRUE(testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) << error;
+    const FrameInput in = input_for(*file, frames);
+    FrameSettings settings{};
+    ASSERT_EQ(make_frame_settings(file->kind, &settings), Status::ok);
+    const Status s = process_frame(file->frame, in, settings, &one->filter, &one->workspace, &one->result);
+    ASSERT_EQ(s, Status::ok) << names[i];
+
+    CameraTransform t{};
+    ASSERT_EQ(camera_transform(kErs1100, in.head, in.legs, &t), one->result.camera);
+    LineResult l{};
+    ASSERT_EQ(extract_lines(file->frame, t, settings.camera, kDefaultLineParams, lines.get(), &l), Status::ok);
+    ASSERT_EQ(extract_robots(file->frame, t, settings.camera, kDefaultFootRule, robots.get(), robot_result.get()),
+              Status::ok);
+    StepReadings r{};
+    ASSERT_EQ(line_readings(l, LineChoice::nearest, &r), Status::ok);
+    r.landmark_count = in.landmark_count;
+    for (int k = 0; k < in.landmark_count; ++k) r.landmarks[k] = in.landmarks[k];
+    StepResult step{};
+    ASSERT_EQ(srl_step(in.odometry, r, &alone->filter, filter_ws.get(), &step), Status::ok);
+
+    const FrameResult& got = one->result;
+    ASSERT_EQ(got.lines.count, l.count) << names[i];
+    for (int k = 0; k < l.count; ++k) {
+      EXPECT_EQ(got.lines.observations[k].status, l.observations[k].status);
+      EXPECT_EQ(got.lines.observations[k].lambda, l.observations[k].lambda);
+      EXPECT_EQ(got.lines.observations[k].zeta.bam, l.observations[k].zeta.bam);
+      EXPECT_EQ(got.lines.segments[k].kind, l.segments[k].kind);
+    }
+    ASSERT_EQ(got.robots.count, robot_result->count) << names[i];
+    for (int k = 0; k < got.robots.count; ++k) {
+      EXPECT_EQ(got.robots.observations[k].position.x, robot_result->observations[k].position.x);
+      EXPECT_EQ(got.robots.observations[k].position.y, robot_result->observations[k].position.y);
+    }
+    ASSERT_EQ(got.readings.line_count, r.line_count);
+    ASSERT_EQ(got.readings.landmark_count, r.landmark_count);
+    if (r.line_count == 1) {
+      EXPECT_EQ(got.readings.lines[0].lambda, r.lines[0].lambda);
+    }
+    EXPECT_EQ(got.step.estimate.mean.x, step.estimate.mean.x);
+    EXPECT_EQ(got.step.replaced, step.replaced);
+    ASSERT_TRUE(same_particles(one->filter, alone->filter)) << names[i];
+    ++frames;
+    with_lines += got.readings.line_count > 0;
+    with_robots += got.robots.count > 0;
+  }
+  EXPECT_GE(frames, 6);
+  EXPECT_GT(with_lines, 0);   // the comparison covered frames with readings
+  EXPECT_GT(with_robots, 0);  // and with robots
+}
+
+TEST(ProcessFrame, RefusesBadArgumentsAndChangesNothing) {
+  auto f = make_fixture();
+  FrameInput good{};
+  good.head = head_angles_from_deg_q16(-15 * kQ16One, 0, 0);
+  ASSERT_EQ(find_posture(kThesisPostures, kThesisPostureCount, "forward2", &good.legs), Status::ok);
+  ASSERT_EQ(process_frame(f->frame, good, f->settings, &f->filter, &f->workspace, &f->result), Status::ok);
+
+  std::vector<FrameInput> inputs(5, good);
+  inputs[0].odometry.dy = 1001 * kMmOne;
+  inputs[1].odometry.dx = -1001 * kMmOne;
+  inputs[2].landmark_count = kMaxReadings + 1;
+  inputs[3].landmark_count = -1;
+  inputs[4].landmark_count = 1;
+  inputs[4].landmarks[0] = LandmarkReading{0, 0, angle_from_deg(0)};  // distance 0: refused by srl_step
+  std::vector<FrameSettings> settings(4, f->settings);
+  settings[0].lines.edge_contrast = 0;
+  settings[1].foot = static_cast<FootRule>(9);
+  settings[2].line_choice = static_cast<LineChoice>(9);
+  settings[3].lines.near_distance_q4 = 0;
+
+  auto before = std::make_unique<Fixture>(*f);
+  std::memset(&f->result, 0x5A, sizeof f->result);
+  std::memset(&before->result, 0x5A, sizeof before->result);
+  auto expect_refused = [&](const FrameInput& in, const FrameSettings& s, ParticleFilter* filter, const char* what) {
+    EXPECT_EQ(process_frame(f->frame, in, s, filter, &f->workspace, &f->result), Status::invalid_argument) << what;
+    EXPECT_EQ(std::memcmp(&f->result, &before->result, sizeof f->result), 0) << what << ": the result was written";
+    EXPECT_TRUE(same_particles(f->filter, before->filter)) << what << ": the filter changed";
+  };
+  for (const FrameInput& in : inputs) expect_refused(in, f->settings, &f->filter, "input");
+  for (const FrameSettings& s : settings) expect_refused(good, s, &f->filter, "settings");
+  f->filter.params.draw_attempts = 0;
+  before->filter.params.draw_attempts = 0;
+  expect_refused(good, f->settings, &f->filter, "filter parameters");
+  EXPECT_EQ(process_frame(f->frame, good, f->settings, nullptr, &f->workspace, &f->result), Status::invalid_argument);
+  EXPECT_EQ(process_frame(f->frame, good, f->settings, &f->filter, nullptr, &f->result), Status::invalid_argument);
+  EXPECT_EQ(process_frame(f->frame, good, f->settings, &f->filter, &f->workspace, nullptr), Status::invalid_argument);
+}
+
+TEST(ProcessFrame, ACameraOutOfRangeStillWalksTheStep) {
+  auto f = make_fixture();
+  auto twin = make_fixture();
+  FrameInput in{};
+  in.head = head_angles_from_deg_q16(80 * kQ16One, 0, 0);  // beyond the tilt joint's range
+  ASSERT_EQ(find_posture(kThesisPostures, kThesisPostureCount, "turn1", &in.legs), Status::ok);
+  in.odometry = Odometry{0, 80 * kMmOne, angle_from_deg(10)};
+  ASSERT_EQ(process_frame(f->frame, in, f->settings, &f->filter, &f->workspace, &f->result), Status::ok);
+  EXPECT_EQ(f->result.camera, Status::joint_out_of_range);
+  EXPECT_EQ(f->result.lines.count, 0);
+  EXPECT_EQ(f->result.robots.count, 0);
+  EXPECT_EQ(f->result.robots.tilt, Status::joint_out_of_range);
+  EXPECT_EQ(f->result.readings.line_count, 0);
+  StepReadings none{};
+  StepResult step{};
+  ASSERT_EQ(srl_step(in.odometry, none, &twin->filter, &twin->workspace.filter, &step), Status::ok);
+  EXPECT_TRUE(same_particles(f->filter, twin->filter));  // the odometry was applied all the same
+  EXPECT_EQ(f->result.step.estimate.mean.x, step.estimate.mean.x);
+}
+
+LineResult two_observations(mm_q4 first, mm_q4 second, Status second_status) {
+  LineResult r{};
+  r.count = 2;
+  r.segments[0].kind = LineKind::wall;
+  r.segments[1].kind = LineKind::line;
+  r.observations[0] = LineObservation{Status::ok, {false, false}, {0, 0, 0, 0}, {}, first, angle_from_deg(20), true};
+  r.observations[1] = LineObservation{second_status, {false, false}, {0, 0, 0, 0}, {}, second, angle_from_deg(-30), true};
+  return r;
+}
+
+TEST(ProcessFrame, LineReadingsTakeTheNearestOrAllUsableOnes) {
+  StepReadings r{};
+  r.landmark_count = 2;
+  ASSERT_EQ(line_readings(two_observations(700 * kMmOne, 400 * kMmOne, Status::ok), LineChoice::nearest, &r), Status::ok);
+  ASSERT_EQ(r.line_count, 1);
+  EXPECT_EQ(r.lines[0].lambda, 400 * kMmOne);
+  EXPECT_EQ(r.lines[0].kind, LineKind::line);
+  EXPECT_EQ(r.landmark_count, 2);  // left alone
+  ASSERT_EQ(line_readings(two_observations(700 * kMmOne, 700 * kMmOne, Status::ok), LineChoice::nearest, &r), Status::ok);
+  EXPECT_EQ(r.lines[0].kind, LineKind::wall);  // a tie: the first
+  ASSERT_EQ(line_readings(two_observations(700 * kMmOne, 400 * kMmOne, Status::ok), LineChoice::all, &r), Status::ok);
+  ASSERT_EQ(r.line_count, 2);
+  EXPECT_EQ(r.lines[1].zeta.bam, angle_from_deg(-30).bam);
+  ASSERT_EQ(line_readings(two_observations(700 * kMmOne, 400 * kMmOne, Status::out_of_range), LineChoice::all, &r),
+            Status::ok);
+  ASSERT_EQ(r.line_count, 1);  // an unusable observation is no reading
+  EXPECT_EQ(r.lines[0].lambda, 700 * kMmOne);
+  LineResult empty{};
+  ASSERT_EQ(line_readings(empty, LineChoice::nearest, &r), Status::ok);
+  EXPECT_EQ(r.line_count, 0);
+
+  r.line_count = 3;
+  LineResult bad = two_observations(1, 2, Status::ok);
+  bad.count = kMaxLineSegments + 1;
+  EXPECT_EQ(line_readings(bad, LineChoice::all, &r), Status::invalid_argument);
+  EXPECT_EQ(line_readings(empty, static_cast<LineChoice>(7), &r), Status::invalid_argument);
+  EXPECT_EQ(line_readings(empty, LineChoice::all, nullptr), Status::invalid_argument);
+  EXPECT_EQ(r.line_count, 3);  // untouched by the refusals
+}
+
+TEST(ProcessFrame, DefaultSettingsAreTheLibrarysDefaults) {
+  FrameSettings s{};
+  ASSERT_EQ(make_frame_settings(CameraKind::thesis, &s), Status::ok);
+  CameraModel thesis{};
+  ASSERT_EQ(make_camera_model(kErs1100Camera, CameraKind::thesis, &thesis), Status::ok);
+  EXPECT_EQ(s.camera.kind, CameraKind::thesis);
+  EXPECT_EQ(s.camera.ku_q36, thesis.ku_q36);
+  EXPECT_EQ(s.robot.w1, kErs1100.w1);
+  EXPECT_EQ(s.lines.edge_contrast, kDefaultLineParams.edge_contrast);
+  EXPECT_EQ(s.foot, kDefaultFootRule);
+  EXPECT_EQ(s.line_choice, LineChoice::nearest);
+  FrameSettings untouched{};
+  untouched.foot = FootRule::pixel;
+  EXPECT_EQ(make_frame_settings(static_cast<CameraKind>(5), &untouched), Status::invalid_argument);
+  EXPECT_EQ(untouched.foot, FootRule::pixel);
+  EXPECT_EQ(make_frame_settings(CameraKind::pinhole, nullptr), Status::invalid_argument);
+  EXPECT_EQ(sizeof(FrameWorkspace), kFrameWorkspaceBytes);
+}
+
+}  // namespace
+}  // namespace turf
