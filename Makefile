@@ -2,12 +2,15 @@
 #
 #   make               host build: libturf.a (core), libturf_ref.a (reference),
 #                      libturf_sim.a (synthetic camera), the turf CLI
-#   make test          check-core, the cycle counter's self-test, the CLI's contract, then
+#   make test          check-core, the cycle counter's self-test, the CLI's contract, the
+#                      target program, install + pkg-config, the memory report, then
 #                      GoogleTest on the host and under qemu-user for mipsel and mips;
 #                      ends "N passed, M failed"
 #   make check-core    core purity: no heap, libm, libgcc helpers, FPU, constructors, globals
 #   make bench         Google Benchmark on the host and, under qemu, for mipsel
 #   make cycles        the cycle counter's self-test and the VR4300 cycle report
+#   make size          the core's memory on the target against its budgets
+#   make install PREFIX=DIR [TARGET=host|mipsel|mips], make uninstall (same variables)
 #   make demo          the main job: numerics, the thesis's error analysis, a synthetic frame
 #   make numerics-table  the markdown table of docs/numerics.md (errors and cycles)
 #   make plots         the figures of docs/geometry.md (thesis Fig. 5.1-5.3)
@@ -179,7 +182,7 @@ test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftes
 	@$(CHECK_CORE)
 	@$(CYCLES_SELFTEST)
 	@tests/cli/run build/host/turf
-	@tests/target/run build/corpus.pack $(FIRMWARES)
+	@tests/target/run build/corpus.pack $(FIRMWARES) build/mipsel/src/core
 	@tests/install/run build/corpus/table51_d100_p+00_t-15.pam
 	@$(SIZE_REPORT)
 	@toolchain/run-tests $(foreach a,$(ARCHS),$(a) build/$(a)/turf_tests)
@@ -233,7 +236,8 @@ LINES_REF_STRIDE := 100
 # which the core finds a robot (bench/robots_cycles; about 30 s traced).
 ROBOTS_STRIDE := 10
 
-# One call a frame: every FRAME_STRIDE-th corpus frame (about 2 min traced).
+# One call a frame: every FRAME_STRIDE-th corpus frame, with the library's
+# line reset and with none (about 1.5 min each traced).
 FRAME_STRIDE := 10
 
 cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/corpus.pack build/mipsel/turf_firmware
@@ -249,6 +253,7 @@ cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/c
 	@bench/srl_cycles build/mipsel/cycle_harness
 	@echo "== VR4300 cycles of one call a frame, process_frame, and its stages (build/mipsel/turf_firmware; bench/frame_cycles)"
 	@bench/frame_cycles build/mipsel/turf_firmware build/corpus.pack $(FRAME_STRIDE) 2>/dev/null
+	@bench/frame_cycles build/mipsel/turf_firmware build/corpus.pack $(FRAME_STRIDE) never 2>/dev/null
 	@echo "== memory of the core on the target (make size)"
 	@$(SIZE_REPORT) 2>/dev/null
 

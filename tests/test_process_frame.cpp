@@ -209,6 +209,26 @@ TEST(ProcessFrame, LineReadingsTakeTheNearestOrAllUsableOnes) {
   EXPECT_EQ(r.line_count, 3);  // untouched by the refusals
 }
 
+TEST(ProcessFrame, TheChecksItSharesWithSrlStep) {
+  StepReadings r{};
+  r.line_count = 1;
+  r.lines[0] = LineReading{LineKind::unknown, 0, angle_from_deg(0)};
+  r.landmark_count = 1;
+  r.landmarks[0] = LandmarkReading{kLandmarkCount - 1, 1, angle_from_deg(0)};
+  EXPECT_EQ(check_step_readings(r, kDefaultFilterParams), Status::ok);
+  std::vector<StepReadings> bad(6, r);
+  bad[0].line_count = kMaxReadings + 1;
+  bad[1].landmark_count = -1;
+  bad[2].lines[0].lambda = -1;
+  bad[3].lines[0].kind = static_cast<LineKind>(3);
+  bad[4].landmarks[0].landmark = kLandmarkCount;
+  bad[5].landmarks[0].distance = 0;
+  for (const StepReadings& b : bad) EXPECT_EQ(check_step_readings(b, kDefaultFilterParams), Status::invalid_argument);
+  EXPECT_TRUE(odometry_in_range(Odometry{1000 * kMmOne, -1000 * kMmOne, angle_from_deg(180)}));
+  EXPECT_FALSE(odometry_in_range(Odometry{1000 * kMmOne + 1, 0, angle_from_deg(0)}));
+  EXPECT_FALSE(odometry_in_range(Odometry{0, -1000 * kMmOne - 1, angle_from_deg(0)}));
+}
+
 TEST(ProcessFrame, DefaultSettingsAreTheLibrarysDefaults) {
   FrameSettings s{};
   ASSERT_EQ(make_frame_settings(CameraKind::thesis, &s), Status::ok);

@@ -2,14 +2,17 @@
 // (docs/embedding.md). Static, every object in static storage, the heap
 // closed from main() on (no_heap.cpp), one process_frame call a frame.
 //
-//   turf_firmware [--stride N] [--watermark] [--try-malloc] < build/corpus.pack
+//   turf_firmware [--stride N] [--line-reset never|lenser|thesis] [--watermark] [--try-malloc]
+//                 < build/corpus.pack
 //
 // Frames arrive on standard input as frame-pack records (bench/frame_pack.hpp:
 // the camera reading, then the frame's planes), read one at a time into one
 // static buffer, as a camera driver would fill it. Every N-th record is
 // processed (default 1); the walk between two processed frames is a fixed
 // step (60 mm forward, turning 5 deg alternately left and right), and the
-// filter starts uniform over the field (seed 1). Written on standard output:
+// filter starts uniform over the field (seed 1) with the library's
+// parameters (--line-reset: another rule after wall/line readings). Written
+// on standard output:
 // the counts and a digest (FNV-1a, little-endian words) of every result and
 // of the filter at the end, the same bytes on every ISA; on standard error,
 // how many heap requests start-up made, and with --watermark the deepest
@@ -124,6 +127,11 @@ bool read_exactly(void* buffer, std::size_t size) {
   return true;
 }
 
+bool same(const char* a, const char* b) {
+  while (*a != '\0' && *a == *b) ++a, ++b;
+  return *a == *b;
+}
+
 std::int32_t parse_positive(const char* s) {
   std::int32_t v = 0;
   if (*s == '\0') return 0;
@@ -190,17 +198,27 @@ int main(int argc, char** argv) {
   close_heap();
   std::int32_t stride = 1;
   bool try_malloc = false, measure_stack = false;
+  FilterParams params = kDefaultFilterParams;
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
-    if (a[0] == '-' && a[1] == '-' && a[2] == 's' && i + 1 < argc) {  // --stride N
+    if (same(a, "--stride") && i + 1 < argc) {
       stride = parse_positive(argv[++i]);
       if (stride == 0) fail("--stride wants a whole number 1 .. 100000", 2);
-    } else if (a[0] == '-' && a[1] == '-' && a[2] == 't') {  // --try-malloc
+    } else if (same(a, "--line-reset") && i + 1 < argc) {
+      const char* rule = argv[++i];
+      if (same(rule, "never")) {
+        params.line_reset = ResetRule::never;
+      } else if (same(rule, "thesis")) {
+        params.line_reset = ResetRule::thesis;
+      } else if (!same(rule, "lenser")) {
+        fail("--line-reset wants never, lenser or thesis", 2);
+      }
+    } else if (same(a, "--try-malloc")) {
       try_malloc = true;
-    } else if (a[0] == '-' && a[1] == '-' && a[2] == 'w') {  // --watermark
+    } else if (same(a, "--watermark")) {
       measure_stack = true;
     } else {
-      fail("usage: turf_firmware [--stride N] [--watermark] [--try-malloc] < FRAME_PACK", 2);
+      fail("usage: turf_firmware [--stride N] [--line-reset never|lenser|thesis] [--watermark] [--try-malloc] < FRAME_PACK", 2);
     }
   }
   if (try_malloc) {
@@ -217,7 +235,7 @@ int main(int argc, char** argv) {
   const std::uint32_t count = bench::get_u32(header + 8);
   if (make_frame_settings(CameraKind::pinhole, &g_settings[0]) != Status::ok ||
       make_frame_settings(CameraKind::thesis, &g_settings[1]) != Status::ok ||
-      init_uniform(1, kDefaultFilterParams, &g_filter) != Status::ok) {
+      init_uniform(1, params, &g_filter) != Status::ok) {
     fail("start-up refused", 1);
   }
 
