@@ -182,6 +182,7 @@ struct Odometry {
   mm_q4 dx, dy;
   Angle dtheta;
 };
+// The range above, which predict, srl_step and process_frame refuse to leave.
 constexpr bool odometry_in_range(const Odometry& o) noexcept {
   return o.dx >= -1000 * kMmOne && o.dx <= 1000 * kMmOne && o.dy >= -1000 * kMmOne && o.dy <= 1000 * kMmOne;
 }
@@ -366,6 +367,11 @@ struct StepReadings {
   LandmarkReading landmarks[kMaxReadings];
 };
 
+// The readings srl_step takes: counts in 0 .. kMaxReadings, every line
+// reading of a named kind with lambda >= 0, every landmark of kLandmarks with
+// a distance > 0. Statuses: ok, invalid_argument.
+Status check_step_readings(const StepReadings& readings, const FilterParams& params) noexcept;
+
 // predict, then for each reading (lines first, then landmarks) weigh, and
 // unless no particle could have made the reading normalize, and re-place if
 // the effective sample size is below replace_below_ess; then reset; then
@@ -375,11 +381,6 @@ struct StepReadings {
 // 100 m: then no particle could have made it either, and nothing changes)
 // is counted in `rejected`. The estimate's domain_error (weights summing to 0
 // or headings cancelling exactly, never seen) comes after the step was taken.
-// The readings srl_step takes: counts in 0 .. kMaxReadings, every line
-// reading of a named kind with lambda >= 0, every landmark of kLandmarks with
-// a distance > 0. Statuses: ok, invalid_argument.
-Status check_step_readings(const StepReadings& readings, const FilterParams& params) noexcept;
-
 struct StepResult {
   PoseEstimate estimate;
   std::int32_t replaced;  // samples re-placed from readings in this step
