@@ -22,8 +22,8 @@
 
 .DEFAULT_GOAL := all
 SHELL := /bin/bash
-ARCHS := host mipsel mips asan
-include toolchain/host.mk toolchain/mipsel.mk toolchain/mips.mk toolchain/asan.mk
+ARCHS := host mipsel mips asan fuzz
+include toolchain/host.mk toolchain/mipsel.mk toolchain/mips.mk toolchain/asan.mk toolchain/fuzz.mk
 
 GTEST_DIR := /usr/src/googletest/googletest
 CXXSTD := -std=c++17
@@ -48,7 +48,7 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 # Order-only prerequisite that installs what an arch needs (toolchain/setup).
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
-.PHONY: all test asan check-core corpus size install uninstall bench cycles cycles-selftest demo experiments numerics-table plots pictures clean \
+.PHONY: all test asan fuzz setup-fuzz check-core corpus size install uninstall bench cycles cycles-selftest demo experiments numerics-table plots pictures clean \
   setup-gtest setup-cross setup-bench setup-plots setup-render
 all: build/host/libturf.a build/host/libturf_ref.a build/host/libturf_sim.a build/host/turf
 
@@ -66,7 +66,8 @@ $(foreach a,$(ARCHS),$(eval FLAG_FILES_$(a) := Makefile toolchain/$(a).mk $(if $
 define arch_rules
 build/$(1)/src/core/%.o: src/core/%.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
 	@mkdir -p $$(@D)
-	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(CORE_CXXFLAGS) $$(CORE_FLAGS_$(1)) -MMD -MP -c $$< -o $$@
+	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(filter-out $$(CORE_DROP_$(1)),$$(CORE_CXXFLAGS)) $$(CORE_FLAGS_$(1)) $$(WARN_FLAGS_$(1)) \
+	  -MMD -MP -c $$< -o $$@
 
 build/$(1)/tests/purity/%.o: tests/purity/%.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
 	@mkdir -p $$(@D)
@@ -74,7 +75,7 @@ build/$(1)/tests/purity/%.o: tests/purity/%.cpp $$(FLAG_FILES_$(1)) | $(call set
 
 build/$(1)/%.o: %.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
 	@mkdir -p $$(@D)
-	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(SIDE_CXXFLAGS) -MMD -MP -c $$< -o $$@
+	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(SIDE_CXXFLAGS) $$(WARN_FLAGS_$(1)) -MMD -MP -c $$< -o $$@
 
 build/$(1)/libturf.a: $(call objs,$(1),$(CORE_SRC))
 build/$(1)/libturf_ref.a: $(call objs,$(1),$(REF_SRC))
@@ -94,6 +95,28 @@ build/$(1)/turf_tests: $(call objs,$(1),$(TEST_SRC)) build/$(1)/libturf_sim.a bu
 -include $(patsubst %.o,%.d,$(call objs,$(1),$(CORE_SRC) $(REF_SRC) $(SIM_SRC) $(TEST_SRC) $(CLI_SRC) $(BENCH_SRC)))
 endef
 $(foreach a,$(ARCHS),$(eval $(call arch_rules,$(a))))
+
+# ------------------------------------------------------------ fuzzing
+# tests/fuzz/fuzz_NAME.cpp: one libFuzzer target a public entry point
+# (docs/reliability.md), each run for FUZZ_SECONDS from its seeds
+# (tests/fuzz/seeds/NAME, grown in build/fuzz/corpus/NAME); a finding fails
+# the run and leaves its input in build/fuzz/findings/NAME. Long campaigns:
+# make fuzz FUZZ_SECONDS=3600 FUZZ_SEED=0 [FUZZ_TARGETS="srl lines"].
+FUZZ_SECONDS := 10
+FUZZ_TARGETS := $(patsubst tests/fuzz/fuzz_%.cpp,%,$(sort $(wildcard tests/fuzz/fuzz_*.cpp)))
+FUZZ_PROGRAMS := $(foreach t,$(FUZZ_TARGETS),build/fuzz/fuzz_$(t))
+build/fuzz/fuzz_%: build/fuzz/tests/fuzz/fuzz_%.o build/fuzz/libturf_sim.a build/fuzz/libturf_ref.a build/fuzz/libturf.a
+	$(CXX_fuzz) -o $@ $^ $(LDFLAGS_fuzz)
+# The log reader's target also links the CLI's parser and its number helpers.
+build/fuzz/fuzz_localize_log: build/fuzz/tests/fuzz/fuzz_localize_log.o build/fuzz/src/cli/localize_log.o \
+    build/fuzz/src/cli/args.o build/fuzz/libturf_sim.a build/fuzz/libturf_ref.a build/fuzz/libturf.a
+	$(CXX_fuzz) -o $@ $^ $(LDFLAGS_fuzz)
+-include $(patsubst %.cpp,build/fuzz/%.d,$(sort $(wildcard tests/fuzz/fuzz_*.cpp)))
+setup-fuzz:
+	@toolchain/setup fuzz
+FUZZ_SEED := 1
+fuzz: $(FUZZ_PROGRAMS)
+	@FUZZ_SEED=$(FUZZ_SEED) toolchain/fuzz-run $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # ------------------------------------------------------------ the target program
 # src/target/firmware.cpp: static, linked by the C compiler driver (no
@@ -178,13 +201,14 @@ CYCLES_SELFTEST = toolchain/selftest/run build/mipsel/selftest/cycles_selftest
 # Everything is built first (in parallel with -j), then the checks run in order.
 test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftest build/host/cyclecount \
     build/host/turf $(foreach a,$(ARCHS),build/$(a)/turf_tests) build/corpus/index.json build/corpus-clean/index.json \
-    $(FIRMWARES) build/corpus.pack
+    $(FIRMWARES) build/corpus.pack $(FUZZ_PROGRAMS)
 	@$(CHECK_CORE)
 	@$(CYCLES_SELFTEST)
 	@tests/cli/run build/host/turf
 	@tests/target/run build/corpus.pack $(FIRMWARES) build/mipsel/src/core
 	@tests/install/run build/corpus/table51_d100_p+00_t-15.pam
 	@$(SIZE_REPORT)
+	@FUZZ_SEED=$(FUZZ_SEED) toolchain/fuzz-run $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 	@toolchain/run-tests $(foreach a,$(ARCHS),$(a) build/$(a)/turf_tests)
 
 # The host suite alone under the sanitizers.

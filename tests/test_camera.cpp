@@ -237,6 +237,24 @@ TEST(CameraGeometry, StatusesForBadInput) {
   EXPECT_EQ(make_camera_model(CameraConstants{88, 60, 70, 41}, CameraKind::thesis, &bad), Status::invalid_argument);
   EXPECT_EQ(make_camera_model(CameraConstants{1, 60, 53, 41}, CameraKind::pinhole, &bad), Status::invalid_argument);
   EXPECT_EQ(make_camera_model(kErs1100Camera, CameraKind::pinhole, nullptr), Status::invalid_argument);
+  // Fuzz finding: the optical axis exactly sideways (pan -90, tilt -90) has
+  // t21 = 0, which libm leaves at -2e-17; the reference called it looking
+  // backwards, the core (t21 rounded to q30) not.
+  const LegHeights odd{1, 257, 641};
+  ref::Transform exact{};
+  ASSERT_EQ(camera_transform(kErs1100, {angle_from_deg(-90), angle_from_deg(-90), angle_from_deg_q16(-983510)}, odd, &t),
+            Status::ok);
+  ASSERT_EQ(ref::camera_transform(kErs1100, {angle_from_deg(-90), angle_from_deg(-90), angle_from_deg_q16(-983510)}, odd,
+                                  &exact),
+            Status::ok);
+  double phi_ref = 0.0;
+  EXPECT_EQ(image_tilt(t, &phi), ref::image_tilt(exact, &phi_ref));
+  // Fuzz finding (tests/fuzz/fuzz_camera.cpp, docs/reliability.md): a kind
+  // with no name was taken, and modelled as the thesis's.
+  CameraModel untouched{};
+  untouched.width = 7;
+  EXPECT_EQ(make_camera_model(kErs1100Camera, static_cast<CameraKind>(2), &untouched), Status::invalid_argument);
+  EXPECT_EQ(untouched.width, 7);
 }
 
 TEST(CameraGeometry, PostureTable) {

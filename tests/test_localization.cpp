@@ -538,6 +538,16 @@ TEST(Localization, DrawsFromALineReadingReproduceIt) {
   EXPECT_EQ(draw_from_line(LineReading{LineKind::line, q4(100000), Angle{0}}, 8, &rng, &untouched),
             Status::out_of_range);
   EXPECT_EQ(untouched.x, 1);
+  // Fuzz finding (tests/fuzz/fuzz_srl.cpp, docs/reliability.md): any number of
+  // attempts was taken, so that a call with 2^31 of them ran for minutes.
+  const Rng before = rng;
+  EXPECT_EQ(draw_from_line(r, kMaxDrawAttempts + 1, &rng, &untouched), Status::invalid_argument);
+  EXPECT_EQ(draw_from_landmark(LandmarkReading{0, q4(900), angle_of(35)}, kDefaultFilterParams, 0x7FFFFFFF, &rng,
+                               &untouched),
+            Status::invalid_argument);
+  EXPECT_EQ(rng.s[0], before.s[0]);
+  EXPECT_EQ(untouched.x, 1);
+  EXPECT_EQ(draw_from_line(r, kMaxDrawAttempts, &rng, &untouched), Status::ok);
 }
 
 TEST(Localization, DrawsFromALandmarkReadingReproduceIt) {

@@ -76,8 +76,9 @@ struct CameraModel {
   std::int32_t ku_q36, kv_q36;  // K_u, K_v in 2^-36 per pixel
 };
 
-// Statuses: invalid_argument (a null pointer, a size below 2 pixels, a field
-// of view outside (0, 120) deg, or one whose slopes do not fit q36).
+// Statuses: invalid_argument (a null pointer, a kind with no name, a size
+// below 2 pixels, a field of view outside (0, 120) deg, or one whose slopes
+// do not fit q36; *out untouched).
 Status make_camera_model(const CameraConstants& constants, CameraKind kind, CameraModel* out) noexcept;
 
 // ------------------------------------------------------------------ posture

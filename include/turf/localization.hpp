@@ -315,8 +315,11 @@ bool needs_replacement(const ParticleFilter& filter) noexcept;
 // (uniformly), a point on the part of it inside the field (uniformly), lambda
 // and zeta with the noise of eq. 4.3.12-4.3.13 added, the robot at that
 // distance on the field's side of a wall (either side of a painted line), the
-// heading that makes the reading's zeta. Statuses: out_of_range when
-// `attempts` draws all fell outside the field (*out unchanged), invalid_argument.
+// heading that makes the reading's zeta. `attempts` is 1 .. kMaxDrawAttempts
+// (FilterParams::draw_attempts' range), so that a call's time is bounded.
+// Statuses: out_of_range when `attempts` draws all fell outside the field
+// (*out unchanged), invalid_argument (also attempts out of range).
+constexpr std::int32_t kMaxDrawAttempts = 64;
 Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rng, Pose* out) noexcept;
 
 // One pose consistent with a landmark reading: on the circle of the read

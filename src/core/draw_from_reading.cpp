@@ -26,7 +26,7 @@ mm_q4 along(mm_q4 a, mm_q4 b, std::uint32_t t) noexcept {
 
 Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rng, Pose* out) noexcept {
   std::int32_t first = 0, count = 0;
-  if (rng == nullptr || out == nullptr || reading.lambda < 0 || attempts < 1 ||
+  if (rng == nullptr || out == nullptr || reading.lambda < 0 || attempts < 1 || attempts > kMaxDrawAttempts ||
       !line_kernel::candidates(reading.kind, &first, &count)) {
     return Status::invalid_argument;
   }
@@ -60,7 +60,8 @@ Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rn
 Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& params, std::int32_t attempts,
                           Rng* rng, Pose* out) noexcept {
   landmark_kernel::LandmarkContext c{};
-  if (rng == nullptr || out == nullptr || attempts < 1 || check_filter_params(params) != Status::ok ||
+  if (rng == nullptr || out == nullptr || attempts < 1 || attempts > kMaxDrawAttempts ||
+      check_filter_params(params) != Status::ok ||
       !landmark_kernel::make_context(reading, params, &c)) {
     return Status::invalid_argument;
   }

@@ -32,7 +32,7 @@ Status check_filter_params(const FilterParams& p) noexcept {
                   p.landmark_distance_sd > 0 && p.landmark_distance_sd <= kQ16One &&
                   p.landmark_distance_sd_min >= 20 * kMmOne && p.landmark_distance_sd_min <= 1000 * kMmOne &&
                   known_rule(p.reset) && known_rule(p.line_reset) &&
-                  p.reset_threshold <= kQ16One && p.draw_attempts >= 1 && p.draw_attempts <= 64 &&
+                  p.reset_threshold <= kQ16One && p.draw_attempts >= 1 && p.draw_attempts <= kMaxDrawAttempts &&
                   p.replace_below_ess > 0 && p.replace_below_ess <= kQ16One && p.translation_noise_min >= 0 &&
                   p.translation_noise_min <= 100 * kMmOne;
   return ok ? Status::ok : Status::invalid_argument;

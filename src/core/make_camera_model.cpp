@@ -27,7 +27,7 @@ Status slope_q36(std::int32_t fov_deg, std::int32_t pixels, CameraKind kind, std
 }  // namespace
 
 Status make_camera_model(const CameraConstants& constants, CameraKind kind, CameraModel* out) noexcept {
-  if (out == nullptr) return Status::invalid_argument;
+  if (out == nullptr || (kind != CameraKind::pinhole && kind != CameraKind::thesis)) return Status::invalid_argument;
   if (constants.width < 2 || constants.height < 2 || constants.width > 4096 || constants.height > 4096) {
     return Status::invalid_argument;
   }

@@ -134,7 +134,10 @@ Status ground_point(const Transform& transform, const CameraConstants& camera, C
 
 Status image_tilt(const Transform& transform, double* phi_deg) {
   const double (&t)[4][4] = transform.t;
-  if (t[1][0] < 0.0) return Status::looking_backwards;
+  // Backwards to within the core's resolution, as the vertical below: the
+  // core's t21 is rounded to q30, so a t21 that libm leaves at -2e-17 where
+  // it is 0 (pan -90, tilt -90) is 0 there (a fuzz finding: docs/reliability.md).
+  if (t[1][0] < -0x1p-31) return Status::looking_backwards;
   const double n = std::sqrt(t[0][0] * t[0][0] + t[1][0] * t[1][0]);
   // Vertical to within the core's resolution (2^-30): libm's cos(-pi/2) is
   // 6e-17, not 0, so an exact test would miss the camera looking straight down.

@@ -81,6 +81,11 @@ bool write_frame(const std::string& pam_path, const Frame& frame, std::string* e
 bool read_sidecar(const std::string& json_path, CameraState* state, Json* all, std::string* error) {
   std::string text;
   if (!read_file(json_path, &text, error)) return false;
+  return parse_sidecar(text, json_path, state, all, error);
+}
+
+bool parse_sidecar(const std::string& text, const std::string& json_path, CameraState* state, Json* all,
+                   std::string* error) {
   Json j;
   std::string why;
   if (!parse_json(text, &j, &why)) {

@@ -24,6 +24,10 @@ bool write_frame(const std::string& pam_path, const Frame& frame, std::string* e
 // The side file: the camera state (tilt_deg, pan_deg, roll_deg, legs_mm) is
 // required; everything else (camera model, truth, ...) is kept as given.
 bool read_sidecar(const std::string& json_path, CameraState* state, Json* all, std::string* error);
+// The same from the file's text (`json_path` only names it in messages);
+// *state and *all are written only on success.
+bool parse_sidecar(const std::string& text, const std::string& json_path, CameraState* state, Json* all,
+                   std::string* error);
 bool write_sidecar(const std::string& json_path, const Json& sidecar, std::string* error);
 
 }  // namespace sim

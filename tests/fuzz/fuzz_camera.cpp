@@ -1,0 +1,90 @@
+// Fuzz target: the camera chain (camera.hpp) from raw integers:
+// make_camera_model, camera_transform, ground_point, image_tilt.
+// Properties: every status is one the function documents; a failed call
+// leaves its output untouched; the transform and the tilt agree with the
+// double reference (src/reference/camera_geometry) on every status, and where
+// both succeed to the test suite's bounds: 0.01 deg for the tilt (away from a
+// vertical optical axis; below), 0.1 mm for a field point within 3 m.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "fuzz_input.hpp"
+#include "reference/camera_geometry.hpp"
+#include "turf/camera.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace turf;
+  using fuzz::is_one_of;
+  fuzz::Input in(data, size);
+
+  // The model: the ERS-1100's constants most of the time, raw ones otherwise.
+  CameraConstants constants = kErs1100Camera;
+  const CameraKind kind = static_cast<CameraKind>(in.u8() % 3);  // 2: a kind with no name
+  if (in.u8() >= 200) constants = CameraConstants{in.i32(), in.i32(), in.i32(), in.i32()};
+  CameraModel model{}, sentinel{};
+  std::memset(&model, 0x5A, sizeof model);
+  std::memset(&sentinel, 0x5A, sizeof sentinel);
+  const Status m = make_camera_model(constants, kind, &model);
+  FUZZ_CHECK(is_one_of(m, {Status::ok, Status::invalid_argument}));
+  FUZZ_CHECK(m == Status::ok || std::memcmp(&model, &sentinel, sizeof model) == 0);
+  FUZZ_CHECK(kind != static_cast<CameraKind>(2) || m == Status::invalid_argument);
+  if (m != Status::ok) return 0;
+
+  // The camera: head angles anywhere (degrees in q16), legs anywhere.
+  const HeadAngles head = head_angles_from_deg_q16(in.in(-90 * 65536, 90 * 65536), in.in(-120 * 65536, 120 * 65536),
+                                                   in.in(-45 * 65536, 45 * 65536));
+  const LegHeights legs{in.in(1, 200 * 16), in.in(1, 200 * 16), in.in(1, 200 * 16)};
+  CameraTransform t{}, t_sentinel{};
+  std::memset(&t, 0x77, sizeof t);
+  std::memset(&t_sentinel, 0x77, sizeof t_sentinel);
+  const Status s = camera_transform(kErs1100, head, legs, &t);
+  FUZZ_CHECK(is_one_of(s, {Status::ok, Status::joint_out_of_range, Status::invalid_argument, Status::impossible_posture}));
+  ref::Transform exact{};
+  const Status s_ref = ref::camera_transform(kErs1100, head, legs, &exact);
+  FUZZ_CHECK(s == s_ref);
+  if (s != Status::ok) {
+    FUZZ_CHECK(std::memcmp(&t, &t_sentinel, sizeof t) == 0);
+    return 0;
+  }
+
+  Angle phi{0x12345678u};
+  double phi_ref = 0;
+  const Status p = image_tilt(t, &phi);
+  FUZZ_CHECK(is_one_of(p, {Status::ok, Status::looking_backwards, Status::camera_vertical}));
+  FUZZ_CHECK(p == ref::image_tilt(exact, &phi_ref));
+  if (p == Status::ok) {
+    double d = angle_to_deg_q16(phi) / 65536.0 - phi_ref;
+    while (d > 180) d -= 360;
+    while (d < -180) d += 360;
+    // phi is the direction of a vector of length n = |(t11, t21)| (the optical
+    // axis's distance from the vertical) built from q30 entries: an error of
+    // a few 2^-30 in them turns phi by about that over n. The suite's 0.01 deg
+    // holds where n >= 2^-13; nearer the vertical, 2^-24 / n radians
+    // (a fuzz finding: docs/reliability.md).
+    const double n = std::hypot(exact.t[0][0], exact.t[1][0]);
+    FUZZ_CHECK(std::fabs(d) <= (n >= 0x1p-13 ? 0.01 : 0x1p-24 / n * 180.0 / 3.14159265358979));
+  } else {
+    FUZZ_CHECK(phi.bam == 0x12345678u);
+  }
+
+  // Image points: inside the image and a little beyond.
+  for (int k = 0; k < 4 && in.left() > 0; ++k) {
+    const subpx_q8 x = in.in(-512, 88 * 256 + 512), y = in.in(-512, 60 * 256 + 512);
+    GroundPoint g{0x11111111, 0x22222222};
+    const Status gs = ground_point(t, model, x, y, &g);
+    FUZZ_CHECK(is_one_of(gs, {Status::ok, Status::outside_image, Status::camera_below_ground, Status::ray_parallel,
+                              Status::behind_camera, Status::overflow}));
+    if (gs != Status::ok) {
+      FUZZ_CHECK(g.x == 0x11111111 && g.y == 0x22222222);
+      continue;
+    }
+    double gx = 0, gy = 0;
+    const Status gr = ref::ground_point(exact, constants, kind, x / 256.0, y / 256.0, &gx, &gy);
+    if (gr == Status::ok && std::hypot(gx, gy) <= 3000.0) {
+      FUZZ_CHECK(std::hypot(g.x / 16.0 - gx, g.y / 16.0 - gy) <= 0.1);
+    }
+  }
+  FUZZ_CHECK(image_tilt(t, nullptr) == Status::invalid_argument);
+  return 0;
+}

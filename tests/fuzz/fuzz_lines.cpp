@@ -1,0 +1,102 @@
+// Fuzz target: the wall/line step (lines.hpp) on an arbitrary frame and
+// camera state: extract_lines, against its double reference run end to end
+// (src/reference/lines, Flavour::reference).
+// Properties: parameters check_line_params refuses give invalid_argument and
+// an untouched result; otherwise the status is ok and the result within its
+// documented ranges (counts, polarity order, kinds, observation statuses,
+// endpoints inside the image, lambda >= 0 and within max_range); the edge
+// points, the two peaks, every segment's decisions and every observation's
+// status equal the reference's, lambda within 0.5 mm and zeta within 0.05 deg
+// of it (the differential test's bounds), plus what a short segment's
+// endpoint error adds (below).
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+
+#include "fuzz_input.hpp"
+#include "reference/lines.hpp"
+#include "turf/lines.hpp"
+
+namespace {
+turf::Frame g_frame;
+turf::LineWorkspace g_workspace;
+turf::LineResult g_result, g_sentinel;
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace turf;
+  using fuzz::is_one_of;
+  fuzz::Input in(data, size);
+  const fuzz::CameraState camera = fuzz::camera_state(&in);
+  LineParams params = kDefaultLineParams;
+  const std::uint8_t rules = in.u8();
+  if (rules >= 128) params.polarity = PolarityRule::thesis;
+  if (rules % 2 == 1) params.edge_pixel = EdgePixelRule::boundary;
+  if (rules >= 224) {  // any parameters at all
+    params = LineParams{in.i32(), static_cast<PolarityRule>(in.u8() % 3), static_cast<EdgePixelRule>(in.u8() % 4),
+                        in.i32(), in.i32(), in.i32(), in.i32(), in.i32()};
+  }
+  in.bytes(&g_frame, sizeof g_frame);
+
+  fuzz::Cameras cams{};
+  if (!fuzz::cameras_of(camera, &cams)) return 0;
+  const CameraModel& model = cams.model;
+  const CameraTransform& t = cams.transform;
+  const ref::Transform& exact = cams.exact;
+  std::memset(&g_result, 0x3C, sizeof g_result);
+  std::memset(&g_sentinel, 0x3C, sizeof g_sentinel);
+  const Status s = extract_lines(g_frame, t, model, params, &g_workspace, &g_result);
+  if (check_line_params(params) != Status::ok) {
+    FUZZ_CHECK(s == Status::invalid_argument);
+    FUZZ_CHECK(std::memcmp(&g_result, &g_sentinel, sizeof g_result) == 0);
+    return 0;
+  }
+  FUZZ_CHECK(s == Status::ok);
+  const LineResult& r = g_result;
+  FUZZ_CHECK(r.edge_points >= 0 && r.edge_points <= kMaxEdgePoints && r.edge_points_dropped >= 0);
+  FUZZ_CHECK(r.count >= 0 && r.count <= kMaxLineSegments);
+  for (int k = 0; k < r.count; ++k) {
+    const LineSegment& g = r.segments[k];
+    const LineObservation& o = r.observations[k];
+    FUZZ_CHECK(k == 0 || static_cast<int>(r.segments[k - 1].polarity) < static_cast<int>(g.polarity));
+    FUZZ_CHECK(g.kind == LineKind::wall || g.kind == LineKind::line || g.kind == LineKind::unknown);
+    FUZZ_CHECK(g.reliability >= params.min_reliability && g.m >= 0 && g.m < kHoughAngles);
+    for (const subpx_q8 v : {g.x0, g.x1}) FUZZ_CHECK(v >= -128 && v <= (kImageWidth - 1) * 256 + 128);
+    for (const subpx_q8 v : {g.y0, g.y1}) FUZZ_CHECK(v >= -128 && v <= (kImageHeight - 1) * 256 + 128);
+    FUZZ_CHECK(is_one_of(o.status, {Status::ok, Status::behind_camera, Status::out_of_range,
+                                    Status::degenerate_segment, Status::camera_below_ground}));
+    if (o.status == Status::ok) FUZZ_CHECK(o.lambda >= 0 && o.lambda <= params.max_range);
+  }
+
+  // The reference, end to end: every decision equal, the observations within bounds.
+  const ref::LinesD d = ref::extract_lines(g_frame, exact, kErs1100Camera, camera.kind, params, ref::Flavour::reference);
+  FUZZ_CHECK(static_cast<long>(d.points.size()) == r.edge_points + r.edge_points_dropped);
+  for (int p = 0; p < kPolarities; ++p) {
+    FUZZ_CHECK(d.hough.peaks[p].votes == r.peaks[p].votes && d.hough.peaks[p].m == r.peaks[p].m &&
+               d.hough.peaks[p].rho == r.peaks[p].rho);
+  }
+  FUZZ_CHECK(static_cast<long>(d.segments.size()) == r.count);
+  for (int k = 0; k < r.count; ++k) {
+    const LineSegment& g = r.segments[k];
+    const ref::SegmentD& q = d.segments[static_cast<std::size_t>(k)];
+    FUZZ_CHECK(g.polarity == q.polarity && g.reliability == q.reliability && g.first == q.first && g.last == q.last &&
+               g.kind == q.kind && g.field_pixels[0] == q.field_pixels[0] && g.field_pixels[1] == q.field_pixels[1]);
+    const LineObservation& o = r.observations[k];
+    const ref::ObservationD& qo = d.observations[static_cast<std::size_t>(k)];
+    FUZZ_CHECK(o.status == qo.status);
+    if (o.status != Status::ok) continue;
+    double dz = angle_to_deg_q16(o.zeta) / 65536.0 - qo.zeta_deg;
+    while (dz > 180) dz -= 360;
+    while (dz <= -180) dz += 360;
+    // The bounds of the corpus's segments, and beyond them what the endpoints'
+    // error (their 1/16 mm grid, ground_point's 0.1 mm) makes of a short one:
+    // zeta turns by about 0.2 mm / L, lambda moves by that times lambda (a
+    // fuzz finding: a one-pixel segment 3.7 mm long, zeta 0.09 deg off).
+    const double length = std::hypot(qo.end_mm[2] - qo.end_mm[0], qo.end_mm[3] - qo.end_mm[1]);
+    const double turn = length > 0 ? 0.2 / length : 3.2;  // radians
+    FUZZ_CHECK(std::fabs(o.lambda / 16.0 - qo.lambda_mm) <= 0.5 + turn * qo.lambda_mm);
+    FUZZ_CHECK(std::fabs(dz) <= 0.05 + turn * 180.0 / 3.14159265358979);
+  }
+  return 0;
+}

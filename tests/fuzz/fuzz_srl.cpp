@@ -1,0 +1,279 @@
+// Fuzz target: every step of Sensor Resetting Localization (localization.hpp)
+// from an arbitrary filter (parameters, particles, generator) and a sequence
+// of arbitrary operations: predict, weigh_line, weigh_landmark,
+// normalize_weights, replace_particles, reset_from_line, reset_from_landmark
+// (every ResetRule, and rules with no name), draw_from_*, estimate_pose,
+// effective_sample_size, srl_step, and the likelihoods against the double
+// reference.
+// Properties: each status is from its function's documented set; a refused
+// call (invalid_argument, and domain_error where documented "nothing
+// changed") leaves the filter as it was; a successful predict leaves every
+// position within +-kPoseLimit; a weigh keeps the weights' sum in [2^30, 2^31)
+// (or leaves them when nothing explains the reading); normalize brings it to
+// within 2 kParticleCount below kWeightTotal; the effective sample size is in
+// [0, kParticleCount]; the estimate's mean lies within the weighted
+// particles' box and its spreads are >= 0; a reset re-places at most
+// kParticleCount samples; a likelihood is within the differential test's
+// bound of the reference's (2e-3 of the reading's best, plus 2 units) where
+// every candidate line is within the noise table's 4096 mm.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include "fuzz_input.hpp"
+#include "reference/localization.hpp"
+#include "turf/localization.hpp"
+
+namespace {
+
+using namespace turf;
+
+ParticleFilter g_filter, g_before;
+FilterWorkspace g_workspace;
+
+FilterParams params_from(fuzz::Input* in) {
+  FilterParams p = kDefaultFilterParams;
+  const std::uint8_t mode = in->u8();
+  if (mode < 64) return p;
+  if (mode < 160) {  // the three rules in every combination, or one with no name
+    p.reset = static_cast<ResetRule>(in->u8() % 4);
+    p.line_reset = static_cast<ResetRule>(in->u8() % 4);
+    p.replace_below_ess = static_cast<uq16>(in->in(1, 65536));
+    return p;
+  }
+  p.translation_noise = static_cast<uq16>(in->u32());
+  p.rotation_noise_deg_q16 = in->i32();
+  p.rotation_per_turn = static_cast<uq16>(in->u32());
+  p.landmark_bearing_sd_deg_q16 = in->i32();
+  p.landmark_distance_sd = static_cast<uq16>(in->u32());
+  p.landmark_distance_sd_min = in->i32();
+  p.reset = static_cast<ResetRule>(in->u8());
+  p.reset_threshold = static_cast<uq16>(in->u32());
+  p.draw_attempts = in->i32();
+  p.replace_below_ess = static_cast<uq16>(in->u32());
+  p.translation_noise_min = in->i32();
+  p.line_reset = static_cast<ResetRule>(in->u8());
+  return p;
+}
+
+Pose pose_from(fuzz::Input* in) {
+  return Pose{in->in(-2000 * kMmOne, 2000 * kMmOne), in->in(-1500 * kMmOne, 1500 * kMmOne), Angle{in->u32()}};
+}
+LineReading line_from(fuzz::Input* in) {
+  const std::uint8_t k = in->u8();
+  return LineReading{static_cast<LineKind>(k >= 252 ? k : k % 3), in->in(0, 4000 * kMmOne), Angle{in->u32()}};
+}
+LandmarkReading landmark_from(fuzz::Input* in) {
+  return LandmarkReading{in->in(0, kLandmarkCount - 1), in->in(1, 4000 * kMmOne), Angle{in->u32()}};
+}
+
+bool unchanged() { return std::memcmp(&g_filter, &g_before, sizeof g_filter) == 0; }
+std::uint64_t weight_sum() {
+  std::uint64_t w = 0;
+  for (const Particle& p : g_filter.particles) w += p.weight;
+  return w;
+}
+
+// needs_params: the weigh reads the filter's parameters (a landmark's noise),
+// so it succeeds only with parameters check_filter_params takes.
+void check_weigh(Status s, const WeighResult& w, std::uint64_t sum_before, bool needs_params, bool params_ok) {
+  FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::invalid_argument}));
+  if (s != Status::ok) {
+    FUZZ_CHECK(unchanged());
+    return;
+  }
+  FUZZ_CHECK(params_ok || !needs_params);
+  FUZZ_CHECK(w.nonzero >= 0 && w.nonzero <= kParticleCount);
+  const std::uint64_t sum = weight_sum();
+  if (w.nonzero == 0 || sum_before == 0) {
+    FUZZ_CHECK(sum == sum_before);
+  } else {
+    FUZZ_CHECK(sum >= (1u << 30) && sum < (1u << 31));
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  fuzz::Input in(data, size);
+  const FilterParams params = params_from(&in);
+  const bool params_ok = check_filter_params(params) == Status::ok;
+
+  // The filter: uniform, Gaussian, or every particle raw.
+  const std::uint8_t init = in.u8();
+  if (init < 96) {
+    const Status s = init_uniform(in.u32(), params, &g_filter);
+    FUZZ_CHECK(s == (params_ok ? Status::ok : Status::invalid_argument));
+    if (s != Status::ok) return 0;
+  } else if (init < 192) {
+    const Pose mean = pose_from(&in);
+    const Status s = init_gaussian(in.u32(), params, mean, in.in(0, 2000 * kMmOne), in.in(0, 180 * kQ16One), &g_filter);
+    FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::invalid_argument}));
+    if (s != Status::ok) return 0;
+  } else {
+    const bool zero_weights = init >= 250;
+    for (Particle& p : g_filter.particles) {
+      p.pose = Pose{in.i32(), in.i32(), Angle{in.u32()}};
+      p.weight = zero_weights ? 0 : in.u32() % (kWeightTotal / kParticleCount + 1);
+    }
+    rng_seed(in.u32(), &g_filter.rng);
+    g_filter.params = params;
+    g_filter.resets = 0;
+  }
+
+  for (int op = 0; op < 6 && in.left() > 0; ++op) {
+    g_before = g_filter;
+    const std::uint64_t sum_before = weight_sum();
+    const bool ok_params = check_filter_params(g_filter.params) == Status::ok;
+    switch (in.u8() % 11) {
+      case 0: {
+        const Odometry o{in.in(-1100 * kMmOne, 1100 * kMmOne), in.in(-1100 * kMmOne, 1100 * kMmOne), Angle{in.u32()}};
+        const Status s = predict(o, &g_filter);
+        FUZZ_CHECK(s == (odometry_in_range(o) ? Status::ok : Status::invalid_argument));
+        if (s != Status::ok) {
+          FUZZ_CHECK(unchanged());
+          break;
+        }
+        for (const Particle& p : g_filter.particles) {
+          FUZZ_CHECK(p.pose.x >= -kPoseLimit && p.pose.x <= kPoseLimit && p.pose.y >= -kPoseLimit &&
+                     p.pose.y <= kPoseLimit);
+          FUZZ_CHECK(p.weight == g_before.particles[&p - g_filter.particles].weight);
+        }
+        break;
+      }
+      case 1: {
+        WeighResult w{};
+        const LineReading r = line_from(&in);
+        check_weigh(weigh_line(r, &g_filter, &g_workspace, &w), w, sum_before, false, ok_params);
+        std::int32_t replaced = -1;
+        const Status s = reset_from_line(r, w, &g_filter, &replaced);
+        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::out_of_range, Status::invalid_argument}));
+        FUZZ_CHECK(s == Status::invalid_argument || (replaced >= 0 && replaced <= kParticleCount));
+        break;
+      }
+      case 2: {
+        WeighResult w{};
+        const LandmarkReading r = landmark_from(&in);
+        check_weigh(weigh_landmark(r, &g_filter, &g_workspace, &w), w, sum_before, true, ok_params);
+        std::int32_t replaced = -1;
+        const Status s = reset_from_landmark(r, w, &g_filter, &replaced);
+        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::out_of_range, Status::invalid_argument}));
+        FUZZ_CHECK(s == Status::invalid_argument || (replaced >= 0 && replaced <= kParticleCount));
+        break;
+      }
+      case 3: {
+        const Status s = normalize_weights(&g_filter);
+        FUZZ_CHECK(s == (sum_before == 0 ? Status::domain_error : Status::ok));
+        if (s != Status::ok) {
+          FUZZ_CHECK(unchanged());
+        } else {
+          const std::uint64_t sum = weight_sum();
+          FUZZ_CHECK(sum <= kWeightTotal && sum + 2 * kParticleCount >= kWeightTotal);
+        }
+        break;
+      }
+      case 4: {
+        const Status s = replace_particles(&g_filter, &g_workspace);
+        FUZZ_CHECK(s == (sum_before == 0 ? Status::domain_error : Status::ok));
+        if (s != Status::ok) FUZZ_CHECK(unchanged());
+        break;
+      }
+      case 5: {
+        const std::int32_t ess = effective_sample_size(g_filter);
+        FUZZ_CHECK(ess >= 0 && ess <= kParticleCount);
+        (void)needs_replacement(g_filter);
+        FUZZ_CHECK(unchanged());
+        break;
+      }
+      case 6: {
+        PoseEstimate e{};
+        const Status s = estimate_pose(g_filter, &e);
+        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::domain_error}));
+        FUZZ_CHECK(unchanged());
+        if (s != Status::ok) break;
+        mm_q4 x0 = kPoseLimit, x1 = -kPoseLimit, y0 = kPoseLimit, y1 = -kPoseLimit;
+        for (const Particle& p : g_filter.particles) {
+          if (p.weight == 0) continue;
+          const mm_q4 x = clamp_to_pose_limit(p.pose.x), y = clamp_to_pose_limit(p.pose.y);
+          x0 = x < x0 ? x : x0, x1 = x > x1 ? x : x1, y0 = y < y0 ? y : y0, y1 = y > y1 ? y : y1;
+        }
+        FUZZ_CHECK(e.mean.x >= x0 - 1 && e.mean.x <= x1 + 1 && e.mean.y >= y0 - 1 && e.mean.y <= y1 + 1);
+        FUZZ_CHECK(e.sd_x >= 0 && e.sd_y >= 0 && e.sd_theta_deg_q16 >= 0 && e.sd_theta_deg_q16 <= 180 * kQ16One);
+        break;
+      }
+      case 7: {
+        StepReadings r{};
+        r.line_count = in.in(0, kMaxReadings);
+        for (int k = 0; k < kMaxReadings; ++k) r.lines[k] = line_from(&in);
+        r.landmark_count = in.in(0, kMaxReadings);
+        for (int k = 0; k < kMaxReadings; ++k) r.landmarks[k] = landmark_from(&in);
+        const Odometry o{in.in(-1000 * kMmOne, 1000 * kMmOne), in.in(-1000 * kMmOne, 1000 * kMmOne), Angle{in.u32()}};
+        StepResult out{};
+        const Status s = srl_step(o, r, &g_filter, &g_workspace, &out);
+        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::domain_error, Status::invalid_argument}));
+        const bool valid = ok_params && check_step_readings(r, g_filter.params) == Status::ok && odometry_in_range(o);
+        FUZZ_CHECK((s == Status::invalid_argument) == !valid);
+        if (s == Status::invalid_argument) {
+          FUZZ_CHECK(unchanged());
+          break;
+        }
+        FUZZ_CHECK(out.replaced >= 0 && out.replaced <= kParticleCount * (r.line_count + r.landmark_count));
+        FUZZ_CHECK(out.rejected >= 0 && out.rejected <= r.line_count + r.landmark_count);
+        FUZZ_CHECK(g_filter.resets == g_before.resets + out.replaced);
+        break;
+      }
+      case 8: {
+        Pose p{0x1234, 0x5678, Angle{9}};
+        Rng rng = g_filter.rng;
+        const std::int32_t attempts = in.in(-2, 70);
+        const Status s = in.u8() % 2 ? draw_from_line(line_from(&in), attempts, &rng, &p)
+                                     : draw_from_landmark(landmark_from(&in), g_filter.params, attempts, &rng, &p);
+        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::out_of_range, Status::invalid_argument}));
+        FUZZ_CHECK(s == Status::invalid_argument || (attempts >= 1 && attempts <= kMaxDrawAttempts));
+        if (s != Status::ok) FUZZ_CHECK(p.x == 0x1234 && p.y == 0x5678 && p.theta.bam == 9);
+        if (s == Status::ok) FUZZ_CHECK(inside_field(p.x, p.y));
+        break;
+      }
+      case 9: {  // one pose's likelihood against the double reference
+        const Pose pose = pose_from(&in);
+        const LineReading r = line_from(&in);
+        likelihood_q31 l = 0xDEADBEEFu;
+        const Status s = line_likelihood(pose, r, &l);
+        const bool named = (r.kind == LineKind::wall || r.kind == LineKind::line || r.kind == LineKind::unknown) &&
+                           r.lambda >= 0;  // the documented refusals: a kind with no name, lambda < 0
+        FUZZ_CHECK(s == (named ? Status::ok : Status::invalid_argument));
+        if (s != Status::ok) {
+          FUZZ_CHECK(l == 0xDEADBEEFu);
+          break;
+        }
+        // The core takes eq. 4.3.12-4.3.13's sd at the predicted distance from
+        // a table that ends at 4096 mm (clamped beyond: localization.md): the
+        // bound holds where every candidate is nearer (a fuzz finding, from a
+        // pose 6.9 m off the field).
+        const ref::LineReadingD rd = ref::from_core(r);
+        const ref::PoseD pd = ref::from_core(pose);
+        bool within_table = true;
+        const int first = r.kind == LineKind::line ? 8 : 0;
+        const int count = r.kind == LineKind::wall ? 8 : r.kind == LineKind::line ? 3 : kFieldLineCount;
+        for (int j = first; j < first + count; ++j) within_table = within_table && ref::line_candidate(pd, j).lambda_j <= 4096;
+        if (!within_table) break;
+        const double exact = ref::line_likelihood(pd, rd) * ref::kLikelihoodScale;
+        const double best = ref::line_best(rd) * ref::kLikelihoodScale;
+        FUZZ_CHECK(std::fabs(l - exact) <= 2e-3 * best + 2);
+        break;
+      }
+      default: {  // a reset rule with no name: the resets refuse, and change nothing
+        g_filter.params.line_reset = static_cast<ResetRule>(3 + in.u8() % 200);
+        g_before = g_filter;
+        const WeighResult w{in.u32(), in.u32(), in.in(0, kParticleCount)};
+        std::int32_t replaced = -7;
+        FUZZ_CHECK(reset_from_line(line_from(&in), w, &g_filter, &replaced) == Status::invalid_argument);
+        FUZZ_CHECK(reset_from_landmark(landmark_from(&in), w, &g_filter, &replaced) == Status::invalid_argument);
+        FUZZ_CHECK(unchanged() && replaced == -7);
+        g_filter.params = params;
+        break;
+      }
+    }
+  }
+  return 0;
+}
