@@ -101,7 +101,8 @@ $(foreach a,$(ARCHS),$(eval $(call arch_rules,$(a))))
 # (docs/reliability.md), each run for FUZZ_SECONDS from its seeds
 # (tests/fuzz/seeds/NAME, grown in build/fuzz/corpus/NAME); a finding fails
 # the run and leaves its input in build/fuzz/findings/NAME. Long campaigns:
-# make fuzz FUZZ_SECONDS=3600 FUZZ_SEED=0 [FUZZ_TARGETS="srl lines"].
+# make fuzz FUZZ_SECONDS=3600 FUZZ_RUNS=10000000 FUZZ_SEED=0 [FUZZ_TARGETS="srl lines"]
+# (each target until 10 M executions or an hour).
 FUZZ_SECONDS := 10
 FUZZ_TARGETS := $(patsubst tests/fuzz/fuzz_%.cpp,%,$(sort $(wildcard tests/fuzz/fuzz_*.cpp)))
 FUZZ_PROGRAMS := $(foreach t,$(FUZZ_TARGETS),build/fuzz/fuzz_$(t))
@@ -116,7 +117,7 @@ setup-fuzz:
 	@toolchain/setup fuzz
 FUZZ_SEED := 1
 fuzz: $(FUZZ_PROGRAMS)
-	@FUZZ_SEED=$(FUZZ_SEED) toolchain/fuzz-run $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+	@FUZZ_SEED=$(FUZZ_SEED) FUZZ_RUNS=$(FUZZ_RUNS) toolchain/fuzz-run $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 # ------------------------------------------------------------ the target program
 # src/target/firmware.cpp: static, linked by the C compiler driver (no
