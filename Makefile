@@ -23,6 +23,8 @@
 .DEFAULT_GOAL := all
 SHELL := /bin/bash
 ARCHS := host mipsel mips asan fuzz
+# The test suite runs on these (fuzz builds only the fuzz targets).
+TEST_ARCHS := host mipsel mips asan
 include toolchain/host.mk toolchain/mipsel.mk toolchain/mips.mk toolchain/asan.mk toolchain/fuzz.mk
 
 GTEST_DIR := /usr/src/googletest/googletest
@@ -201,7 +203,7 @@ CYCLES_SELFTEST = toolchain/selftest/run build/mipsel/selftest/cycles_selftest
 
 # Everything is built first (in parallel with -j), then the checks run in order.
 test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftest build/host/cyclecount \
-    build/host/turf $(foreach a,$(ARCHS),build/$(a)/turf_tests) build/corpus/index.json build/corpus-clean/index.json \
+    build/host/turf $(foreach a,$(TEST_ARCHS),build/$(a)/turf_tests) build/corpus/index.json build/corpus-clean/index.json \
     $(FIRMWARES) build/corpus.pack $(FUZZ_PROGRAMS)
 	@$(CHECK_CORE)
 	@$(CYCLES_SELFTEST)
@@ -210,7 +212,7 @@ test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftes
 	@tests/install/run build/corpus/table51_d100_p+00_t-15.pam
 	@$(SIZE_REPORT)
 	@FUZZ_SEED=$(FUZZ_SEED) toolchain/fuzz-run $(FUZZ_SECONDS) $(FUZZ_TARGETS)
-	@toolchain/run-tests $(foreach a,$(ARCHS),$(a) build/$(a)/turf_tests)
+	@toolchain/run-tests $(foreach a,$(TEST_ARCHS),$(a) build/$(a)/turf_tests)
 
 # The host suite alone under the sanitizers.
 asan: build/asan/turf_tests build/corpus/index.json build/corpus-clean/index.json

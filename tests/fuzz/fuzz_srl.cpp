@@ -14,9 +14,9 @@
 // [0, kParticleCount]; the estimate's mean lies within the weighted
 // particles' box and its spreads are >= 0; a reset re-places at most
 // kParticleCount samples; a likelihood is within the differential test's
-// bound of the reference's (2e-3 of the reading's best, plus 2 units; 1e-2
-// for a pose outside the field) where every candidate line is within the
-// noise table's 4096 mm.
+// bound (2e-3 of the reading's best, plus 2 units; 1e-2 for a pose outside
+// the field) of the reference's over the pose's 1/16 mm neighbourhood, where
+// every candidate line is within the noise table's 4096 mm.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -258,13 +258,26 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const int count = r.kind == LineKind::wall ? 8 : r.kind == LineKind::line ? 3 : kFieldLineCount;
         for (int j = first; j < first + count; ++j) within_table = within_table && ref::line_candidate(pd, j).lambda_j <= 4096;
         if (!within_table) break;
-        const double exact = ref::line_likelihood(pd, rd) * ref::kLikelihoodScale;
+        // The core rounds each predicted distance lambda_j to 1/16 mm, and near
+        // a wall, where sigma_lambda is 10 mm, that moves a density by a few
+        // 1e-3 of the best (a fuzz finding: 2.8e-3 at lambda 237 mm). So the
+        // reference is taken over the pose and its neighbours on the 1/16 mm
+        // grid, and the core must lie within that band, widened by the
+        // differential test's 2e-3 of the best (measured on poses inside the
+        // field; outside it the fuzzer found 3.1e-3, 650 mm beyond a wall:
+        // 1e-2 there). docs/reliability.md.
+        double lo = 1e300, hi = -1e300;
+        for (int dx = -1; dx <= 1; ++dx) {
+          for (int dy = -1; dy <= 1; ++dy) {
+            const ref::PoseD q{pd.x + dx / 16.0, pd.y + dy / 16.0, pd.theta};
+            const double v = ref::line_likelihood(q, rd) * ref::kLikelihoodScale;
+            lo = v < lo ? v : lo;
+            hi = v > hi ? v : hi;
+          }
+        }
         const double best = ref::line_best(rd) * ref::kLikelihoodScale;
-        // 2e-3 of the best is the differential test's bound, measured on poses
-        // inside the field; outside it the fuzzer found 3.1e-3 (a pose 650 mm
-        // beyond a wall): 1e-2 there (docs/reliability.md).
-        const double share = inside_field(pose.x, pose.y) ? 2e-3 : 1e-2;
-        FUZZ_CHECK(std::fabs(l - exact) <= share * best + 2);
+        const double slack = (inside_field(pose.x, pose.y) ? 2e-3 : 1e-2) * best + 2;
+        FUZZ_CHECK(l >= lo - slack && l <= hi + slack);
         break;
       }
       default: {  // a reset rule with no name: the resets refuse, and change nothing
