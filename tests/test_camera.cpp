@@ -53,8 +53,8 @@ TEST(CameraGeometry, FixedPointMatchesTheReference) {
   Random rng{20001213};
   constexpr int kCases = 100000, kPointsPerCase = 4;
   std::map<std::string, int> statuses;
-  double worst_ground = 0.0, worst_phi = 0.0;
-  long compared_points = 0, compared_phi = 0, status_mismatches = 0;
+  double worst_ground = 0.0, worst_phi = 0.0, worst_far_ratio = 0.0, worst_t3j = 0.0;
+  long compared_points = 0, compared_far = 0, compared_phi = 0, status_mismatches = 0;
   for (int c = 0; c < kCases; ++c) {
     const HeadAngles head{random_angle(rng, -90, 45), random_angle(rng, -90, 90), random_angle(rng, -30, 30)};
     const LegHeights legs = random_legs(rng);
@@ -69,6 +69,12 @@ TEST(CameraGeometry, FixedPointMatchesTheReference) {
       continue;
     }
     if (s_fixed != Status::ok) continue;
+    // ground_point_far_error_mm's premise: t31..t33 within 16 * 2^-30.
+    for (int j = 0; j < 3; ++j) {
+      const double lsb = std::fabs(fixed.r[2][j] * 0x1p-30 - exact.t[2][j]) * 0x1p30;
+      worst_t3j = std::fmax(worst_t3j, lsb);
+      EXPECT_LE(lsb, 16.0) << "case " << c << " t3" << j + 1;
+    }
 
     Angle phi{0};
     double phi_ref = 0.0;
@@ -98,19 +104,69 @@ TEST(CameraGeometry, FixedPointMatchesTheReference) {
         ADD_FAILURE() << "ground: " << status_name(g_fixed) << " vs " << status_name(g_ref) << " case " << c;
         continue;
       }
-      if (g_fixed != Status::ok || std::hypot(gx, gy) > 3000.0) continue;
-      const double error = std::hypot(g.x / 16.0 - gx, g.y / 16.0 - gy);
-      worst_ground = std::fmax(worst_ground, error);
-      ++compared_points;
-      EXPECT_LE(error, 0.1) << "case " << c << " point " << x << "," << y;
+      if (g_fixed != Status::ok) continue;
+      const double error = std::hypot(g.x / 16.0 - gx, g.y / 16.0 - gy), range = std::hypot(gx, gy);
+      if (range <= 3000.0) {
+        worst_ground = std::fmax(worst_ground, error);
+        ++compared_points;
+        EXPECT_LE(error, 0.1) << "case " << c << " point " << x << "," << y;
+      } else {  // far away the error grows as r^2 (finding 7 of docs/reliability.md)
+        const double far = ref::ground_point_far_error_mm(range, exact.t[2][3]);
+        worst_far_ratio = std::fmax(worst_far_ratio, (error - 0.1) / far);
+        ++compared_far;
+        EXPECT_LE(error, 0.1 + far) << "case " << c << " point " << x << "," << y << " at " << range << " mm";
+      }
     }
   }
   std::printf("  %d cases: %ld ground points within 3 m compared, worst |fixed - reference| %.4f mm;\n"
+              "  %ld beyond, worst (error - 0.1 mm) / ground_point_far_error_mm %.3f; t31..t33 within %.2f * 2^-30;\n"
               "  %ld image tilts compared, worst %.2e deg; %ld status mismatches\n",
-              kCases, compared_points, worst_ground, compared_phi, worst_phi, status_mismatches);
+              kCases, compared_points, worst_ground, compared_far, worst_far_ratio, worst_t3j, compared_phi, worst_phi,
+              status_mismatches);
   for (const auto& kv : statuses) std::printf("    %-32s %d\n", kv.first.c_str(), kv.second);
   EXPECT_GT(compared_points, 100000);
   EXPECT_GT(compared_phi, 50000);
+}
+
+// Finding 7 of docs/reliability.md (the robots fuzz target): looking 5 deg up
+// from the stand posture, the image's top rows meet the field hundreds of
+// metres away (and the top row kilometres), where the core was 0.53 mm off
+// the reference at 381 m: within ground_point_far_error_mm, not within the
+// 0.1 mm that holds inside 3 m.
+TEST(CameraGeometry, FarGroundPointsWithinTheirBound) {
+  const CameraModel m = model(CameraKind::pinhole);
+  const HeadAngles head{angle_from_deg(5), Angle{0}, Angle{0}};
+  const LegHeights legs{1280, 1200, 2000};
+  CameraTransform t{};
+  ref::Transform exact{};
+  ASSERT_EQ(camera_transform(kErs1100, head, legs, &t), Status::ok);
+  ASSERT_EQ(ref::camera_transform(kErs1100, head, legs, &exact), Status::ok);
+  double farthest = 0.0, worst = 0.0, worst_at = 0.0;
+  int compared = 0;
+  for (subpx_q8 y = -128; y <= 59 * 256 + 128; y += 64) {
+    for (subpx_q8 x = -128; x <= 87 * 256 + 128; x += 64) {
+      GroundPoint g{};
+      double gx = 0.0, gy = 0.0;
+      const Status s = ground_point(t, m, x, y, &g);
+      ASSERT_EQ(s, ref::ground_point(exact, kErs1100Camera, CameraKind::pinhole, x / 256.0, y / 256.0, &gx, &gy))
+          << x << "," << y;
+      if (s != Status::ok) continue;
+      const double range = std::hypot(gx, gy);
+      farthest = std::fmax(farthest, range);
+      ++compared;
+      const double error = std::hypot(g.x / 16.0 - gx, g.y / 16.0 - gy);
+      if (error > worst) {
+        worst = error;
+        worst_at = range;
+      }
+      EXPECT_LE(error, 0.1 + ref::ground_point_far_error_mm(range, exact.t[2][3])) << x << "," << y << " at " << range
+                                                                                 << " mm";
+    }
+  }
+  std::printf("  %d points, the farthest %.0f m; worst |fixed - reference| %.3f mm at %.0f m\n", compared,
+              farthest / 1000.0, worst, worst_at / 1000.0);
+  EXPECT_GT(compared, 20000);
+  EXPECT_GT(farthest, 300000.0) << "the scene no longer reaches the far field";
 }
 
 // Level body, camera straight down (tilt -90): the lens is at body

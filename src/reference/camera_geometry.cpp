@@ -132,6 +132,10 @@ Status ground_point(const Transform& transform, const CameraConstants& camera, C
   return Status::ok;
 }
 
+double ground_point_far_error_mm(double range_mm, double lens_height_mm) {
+  return 0x1p-25 * range_mm * range_mm / lens_height_mm;
+}
+
 Status image_tilt(const Transform& transform, double* phi_deg) {
   const double (&t)[4][4] = transform.t;
   // Backwards to within the core's resolution, as the vertical below: the

@@ -38,6 +38,17 @@ Status project(const Transform& transform, const CameraConstants& camera, Camera
 Status ground_point(const Transform& transform, const CameraConstants& camera, CameraKind kind, double x_px,
                     double y_px, double* x_mm, double* y_mm);
 
+// The part of the core's ground_point error against this reference that
+// grows with the distance (docs/reliability.md, finding 7). The core's
+// t31..t33 are q30, up to 16 * 2^-30 off the exact values (the camera test
+// measures 15), and over the ERS-1100 image 1 + |u| + |v| < 2, so
+// D = t31 + t32 u + t33 v is off by dD <= 2^-25. A point r mm away seen from
+// a lens t34 mm above the field (D = -t34 / x_c, x_c <= r far away) then moves
+// by r x_c dD / t34 <= 2^-25 r^2 / t34 mm: under 4e-3 mm within 3 m for
+// t34 >= 75 mm, 32 mm at 400 m for t34 = 150 mm. Callers add the error that
+// does not grow.
+double ground_point_far_error_mm(double range_mm, double lens_height_mm);
+
 // phi in degrees, (-180, 180].
 Status image_tilt(const Transform& transform, double* phi_deg);
 

@@ -4,7 +4,8 @@
 // leaves its output untouched; the transform and the tilt agree with the
 // double reference (src/reference/camera_geometry) on every status, and where
 // both succeed to the test suite's bounds: 0.01 deg for the tilt (away from a
-// vertical optical axis; below), 0.1 mm for a field point within 3 m.
+// vertical optical axis; below), 0.1 mm for a field point within 3 m, plus
+// ground_point_far_error_mm beyond it (the ERS-1100's constants only).
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -21,7 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   // The model: the ERS-1100's constants most of the time, raw ones otherwise.
   CameraConstants constants = kErs1100Camera;
   const CameraKind kind = static_cast<CameraKind>(in.u8() % 3);  // 2: a kind with no name
-  if (in.u8() >= 200) constants = CameraConstants{in.i32(), in.i32(), in.i32(), in.i32()};
+  const bool ers1100 = in.u8() < 200;
+  if (!ers1100) constants = CameraConstants{in.i32(), in.i32(), in.i32(), in.i32()};
   CameraModel model{}, sentinel{};
   std::memset(&model, 0x5A, sizeof model);
   std::memset(&sentinel, 0x5A, sizeof sentinel);
@@ -81,8 +83,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     double gx = 0, gy = 0;
     const Status gr = ref::ground_point(exact, constants, kind, x / 256.0, y / 256.0, &gx, &gy);
-    if (gr == Status::ok && std::hypot(gx, gy) <= 3000.0) {
-      FUZZ_CHECK(std::hypot(g.x / 16.0 - gx, g.y / 16.0 - gy) <= 0.1);
+    // Beyond 3 m the error grows as r^2 (finding 7 of docs/reliability.md), by
+    // a bound derived for the ERS-1100's field of view only.
+    const double range = std::hypot(gx, gy);
+    if (gr == Status::ok && (range <= 3000.0 || ers1100)) {
+      FUZZ_CHECK(std::hypot(g.x / 16.0 - gx, g.y / 16.0 - gy) <=
+                 0.1 + ref::ground_point_far_error_mm(range, exact.t[2][3]));
     }
   }
   FUZZ_CHECK(image_tilt(t, nullptr) == Status::invalid_argument);

@@ -6,9 +6,11 @@
 // documented ranges (counts, polarity order, kinds, observation statuses,
 // endpoints inside the image, lambda >= 0 and within max_range); the edge
 // points, the two peaks, every segment's decisions and every observation's
-// status equal the reference's, lambda within 0.5 mm and zeta within 0.05 deg
-// of it (the differential test's bounds), plus what a short segment's
-// endpoint error adds (below).
+// status equal the reference's (degenerate_segment: except where the segment
+// is shorter on the field than its endpoints' error); lambda within 0.5 mm
+// and zeta within 0.05 deg of it (the differential test's bounds), plus what
+// a short segment's endpoint error adds, zeta taken modulo 180 deg for a line
+// through the robot's origin (below).
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -84,6 +86,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                g.kind == q.kind && g.field_pixels[0] == q.field_pixels[0] && g.field_pixels[1] == q.field_pixels[1]);
     const LineObservation& o = r.observations[k];
     const ref::ObservationD& qo = d.observations[static_cast<std::size_t>(k)];
+    // degenerate_segment is decided on the core's 1/256 mm grid, the
+    // reference's on exact equality: where the endpoints meet the field
+    // closer than their error (0.1 mm each), either may say it (a fuzz
+    // finding: a segment 1/16 px and 0.004 mm long, seen from a lens 0.6 mm
+    // above the field).
+    const bool degenerate[2] = {o.status == Status::degenerate_segment, qo.status == Status::degenerate_segment};
+    if (degenerate[0] != degenerate[1] && (o.status == Status::ok || qo.status == Status::ok)) {
+      const double core_length = std::hypot(o.end[1].x - o.end[0].x, o.end[1].y - o.end[0].y) / 16.0;
+      FUZZ_CHECK((degenerate[0] ? std::hypot(qo.end_mm[2] - qo.end_mm[0], qo.end_mm[3] - qo.end_mm[1]) : core_length) <=
+                 0.2);
+      continue;
+    }
     FUZZ_CHECK(o.status == qo.status);
     if (o.status != Status::ok) continue;
     double dz = angle_to_deg_q16(o.zeta) / 65536.0 - qo.zeta_deg;
@@ -95,7 +109,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // fuzz finding: a one-pixel segment 3.7 mm long, zeta 0.09 deg off).
     const double length = std::hypot(qo.end_mm[2] - qo.end_mm[0], qo.end_mm[3] - qo.end_mm[1]);
     const double turn = length > 0 ? 0.2 / length : 3.2;  // radians
-    FUZZ_CHECK(std::fabs(o.lambda / 16.0 - qo.lambda_mm) <= 0.5 + turn * qo.lambda_mm);
+    const double lambda = o.lambda / 16.0, lambda_bound = 0.5 + turn * qo.lambda_mm;
+    FUZZ_CHECK(std::fabs(lambda - qo.lambda_mm) <= lambda_bound);
+    // A line through the robot's origin to within that bound has two normals:
+    // (lambda, zeta) and (-lambda, zeta + 180 deg) are the same line, and the
+    // core and the reference may take either (a fuzz finding: lambda 0 and
+    // 1.4 mm, zeta 179.3 deg apart).
+    if (std::fabs(dz) > 90.0 && lambda <= lambda_bound && qo.lambda_mm <= lambda_bound) {
+      FUZZ_CHECK(lambda + qo.lambda_mm <= lambda_bound);
+      dz -= std::copysign(180.0, dz);
+    }
     FUZZ_CHECK(std::fabs(dz) <= 0.05 + turn * 180.0 / 3.14159265358979);
   }
   return 0;

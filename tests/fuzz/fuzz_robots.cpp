@@ -7,7 +7,8 @@
 // first, at most kMaxRobotsPerTeam a team), statuses from the documented
 // set, a search only where the image tilt is ok; the filtered planes, and
 // where no sticker run was dropped the blobs, searches and foot decisions,
-// equal the reference's, and every field position is within 0.5 mm of it.
+// equal the reference's, and every field position is within 0.5 mm of it
+// plus ground_point_far_error_mm (the error that grows with the distance).
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -90,7 +91,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const ref::ObservationD ro = ref::observe_foot(sd, rule, exact, kErs1100Camera, camera.kind);
     FUZZ_CHECK(o.status == ro.status);
     if (o.status == Status::ok) {
-      FUZZ_CHECK(std::hypot(o.position.x / 16.0 - ro.x_mm, o.position.y / 16.0 - ro.y_mm) <= 0.5);
+      FUZZ_CHECK(std::hypot(o.position.x / 16.0 - ro.x_mm, o.position.y / 16.0 - ro.y_mm) <=
+                 0.5 + ref::ground_point_far_error_mm(ro.distance_mm, exact.t[2][3]));
     }
   }
   return 0;
