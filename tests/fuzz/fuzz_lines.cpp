@@ -105,11 +105,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     while (dz <= -180) dz += 360;
     // The bounds of the corpus's segments, and beyond them what the endpoints'
     // error (their 1/16 mm grid, ground_point's 0.1 mm) makes of a short one:
-    // zeta turns by about 0.2 mm / L, lambda moves by that times lambda (a
-    // fuzz finding: a one-pixel segment 3.7 mm long, zeta 0.09 deg off).
+    // zeta turns by about 0.2 mm / L (a fuzz finding: a one-pixel segment
+    // 3.7 mm long, zeta 0.09 deg off), and the line turns about a point of the
+    // segment, so lambda moves by up to that times the segment's farther end's
+    // distance from the robot (another: a 0.48 mm segment 346 mm away, lambda
+    // 1.0 mm off).
     const double length = std::hypot(qo.end_mm[2] - qo.end_mm[0], qo.end_mm[3] - qo.end_mm[1]);
     const double turn = length > 0 ? 0.2 / length : 3.2;  // radians
-    const double lambda = o.lambda / 16.0, lambda_bound = 0.5 + turn * qo.lambda_mm;
+    const double reach = std::fmax(std::hypot(qo.end_mm[0], qo.end_mm[1]), std::hypot(qo.end_mm[2], qo.end_mm[3]));
+    const double lambda = o.lambda / 16.0, lambda_bound = 0.5 + turn * reach;
     FUZZ_CHECK(std::fabs(lambda - qo.lambda_mm) <= lambda_bound);
     // A line through the robot's origin to within that bound has two normals:
     // (lambda, zeta) and (-lambda, zeta + 180 deg) are the same line, and the
