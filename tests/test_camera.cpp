@@ -129,14 +129,14 @@ TEST(CameraGeometry, FixedPointMatchesTheReference) {
 }
 
 // Finding 7 of docs/reliability.md (the robots fuzz target): looking 5 deg up
-// from the stand posture, the image's top rows meet the field hundreds of
+// in posture forward2 (table 3.1), the image's top rows meet the field hundreds of
 // metres away (and the top row kilometres), where the core was 0.53 mm off
 // the reference at 381 m: within ground_point_far_error_mm, not within the
 // 0.1 mm that holds inside 3 m.
 TEST(CameraGeometry, FarGroundPointsWithinTheirBound) {
   const CameraModel m = model(CameraKind::pinhole);
   const HeadAngles head{angle_from_deg(5), Angle{0}, Angle{0}};
-  const LegHeights legs{1280, 1200, 2000};
+  const LegHeights legs{80 * kMmOne, 75 * kMmOne, 125 * kMmOne};  // forward2
   CameraTransform t{};
   ref::Transform exact{};
   ASSERT_EQ(camera_transform(kErs1100, head, legs, &t), Status::ok);
