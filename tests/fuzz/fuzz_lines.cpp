@@ -86,16 +86,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                g.kind == q.kind && g.field_pixels[0] == q.field_pixels[0] && g.field_pixels[1] == q.field_pixels[1]);
     const LineObservation& o = r.observations[k];
     const ref::ObservationD& qo = d.observations[static_cast<std::size_t>(k)];
+    // The segment's length on the field, mm (the reference's).
+    const double length = std::hypot(qo.end_mm[2] - qo.end_mm[0], qo.end_mm[3] - qo.end_mm[1]);
     // degenerate_segment is decided on the core's 1/256 mm grid, the
     // reference's on exact equality: where the endpoints meet the field
-    // closer than their error (0.1 mm each), either may say it (a fuzz
-    // finding: a segment 1/16 px and 0.004 mm long, seen from a lens 0.6 mm
-    // above the field).
-    const bool degenerate[2] = {o.status == Status::degenerate_segment, qo.status == Status::degenerate_segment};
-    if (degenerate[0] != degenerate[1] && (o.status == Status::ok || qo.status == Status::ok)) {
+    // closer than their error (0.1 mm each), either may say it, and the side
+    // that says ok must see at most 0.2 mm (a fuzz finding: a segment 1/16 px
+    // and 0.004 mm long, seen from a lens 0.6 mm above the field).
+    if (o.status != qo.status && is_one_of(o.status, {Status::ok, Status::degenerate_segment}) &&
+        is_one_of(qo.status, {Status::ok, Status::degenerate_segment})) {
       const double core_length = std::hypot(o.end[1].x - o.end[0].x, o.end[1].y - o.end[0].y) / 16.0;
-      FUZZ_CHECK((degenerate[0] ? std::hypot(qo.end_mm[2] - qo.end_mm[0], qo.end_mm[3] - qo.end_mm[1]) : core_length) <=
-                 0.2);
+      FUZZ_CHECK((o.status == Status::ok ? core_length : length) <= 0.2);
       continue;
     }
     FUZZ_CHECK(o.status == qo.status);
@@ -110,7 +111,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // segment, so lambda moves by up to that times the segment's farther end's
     // distance from the robot (another: a 0.48 mm segment 346 mm away, lambda
     // 1.0 mm off).
-    const double length = std::hypot(qo.end_mm[2] - qo.end_mm[0], qo.end_mm[3] - qo.end_mm[1]);
     const double turn = length > 0 ? 0.2 / length : 3.2;  // radians
     const double reach = std::fmax(std::hypot(qo.end_mm[0], qo.end_mm[1]), std::hypot(qo.end_mm[2], qo.end_mm[3]));
     const double lambda = o.lambda / 16.0, lambda_bound = 0.5 + turn * reach;
