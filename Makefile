@@ -33,12 +33,12 @@ WARNINGS := -Wall -Wextra -Wconversion -Wshadow -Wdouble-promotion -Werror
 # The embedded core: integers only, no exceptions, no RTTI, no unwind tables;
 # no memset/memcpy calls made up from loops (it calls nothing outside itself).
 CORE_CXXFLAGS := $(CXXSTD) -O2 $(WARNINGS) -fno-exceptions -fno-rtti \
-  -fno-asynchronous-unwind-tables -fno-threadsafe-statics -fno-tree-loop-distribute-patterns -Iinclude
+  -fno-asynchronous-unwind-tables -fno-threadsafe-statics -fno-tree-loop-distribute-patterns -Iinclude -Isrc
 # Everything else (reference, tests, CLI, benchmarks): the standard library allowed.
 SIDE_CXXFLAGS := $(CXXSTD) -O2 $(WARNINGS) -Iinclude -Isrc -isystem $(GTEST_DIR)/include
 GTEST_CXXFLAGS := $(CXXSTD) -O2 -isystem $(GTEST_DIR)/include -I$(GTEST_DIR)
 
-CORE_SRC := $(sort $(wildcard src/core/*.cpp))
+CORE_SRC := $(sort $(wildcard src/core/*.cpp src/core/*/*.cpp))
 REF_SRC := $(sort $(wildcard src/reference/*.cpp))
 SIM_SRC := $(sort $(wildcard src/sim/*.cpp))
 TEST_SRC := $(sort $(wildcard tests/*.cpp))

@@ -34,7 +34,7 @@ constexpr int kHoughRhoCells = kHoughRhoMax - kHoughRhoMin + 1;
 // ------------------------------------------------------------------ localization (localization.hpp)
 
 // sin(k * 90 deg / 512), k = 0..512, in q30: a quarter wave that any sin or
-// cos interpolates linearly (src/core/fine_trig.hpp; error < 1.2e-6). Built
+// cos interpolates linearly (src/core/numerics/fine_trig.hpp; error < 1.2e-6). Built
 // from the core's own sin (trig_kernel.hpp).
 constexpr int kSinTableSteps = 512;
 struct SinTable {

@@ -3,8 +3,8 @@
 
 #include <cstdint>
 
-#include "exp_kernel.hpp"
-#include "trig_kernel.hpp"
+#include "core/numerics/exp_kernel.hpp"
+#include "core/numerics/trig_kernel.hpp"
 #include "turf/camera.hpp"
 #include "turf/field.hpp"
 

@@ -3,7 +3,7 @@
 // accumulator each point votes in. The rules and their reasons: docs/lines.md.
 #include <cstdint>
 
-#include "bits.hpp"
+#include "core/numerics/bits.hpp"
 #include "turf/lines.hpp"
 
 namespace turf {

@@ -2,7 +2,7 @@
 // odometry plus gait noise, and the noise's spread for a step.
 #include <cstdint>
 
-#include "fine_trig.hpp"
+#include "core/numerics/fine_trig.hpp"
 #include "random_kernel.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"

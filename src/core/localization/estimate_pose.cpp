@@ -2,8 +2,8 @@
 // thesis's stop rule (sec. 5.4) reads mean x + sd x.
 #include <cstdint>
 
-#include "bits.hpp"
-#include "fine_trig.hpp"
+#include "core/numerics/bits.hpp"
+#include "core/numerics/fine_trig.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "weight_update.hpp"

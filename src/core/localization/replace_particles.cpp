@@ -5,7 +5,7 @@
 // weight w is copied floor or ceil of N w / W times.
 #include <cstdint>
 
-#include "bits.hpp"
+#include "core/numerics/bits.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "weight_update.hpp"

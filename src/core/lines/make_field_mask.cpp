@@ -2,7 +2,7 @@
 // a frame, for the edge points' boundary pixels and the wall/line rule.
 #include <cstdint>
 
-#include "bits.hpp"
+#include "core/numerics/bits.hpp"
 #include "turf/lines.hpp"
 
 namespace turf {

@@ -3,7 +3,7 @@
 // field, with the reading's noise.
 #include <cstdint>
 
-#include "fine_trig.hpp"
+#include "core/numerics/fine_trig.hpp"
 #include "landmark_kernel.hpp"
 #include "likelihood_kernel.hpp"
 #include "line_kernel.hpp"

@@ -2,7 +2,7 @@
 // side of the edge.
 #include <cstdint>
 
-#include "bits.hpp"
+#include "core/numerics/bits.hpp"
 #include "turf/lines.hpp"
 
 namespace turf {

@@ -2,7 +2,7 @@
 // them as (lambda, zeta) (sec. 4.3.1, eq. 4.3.9-4.3.10).
 #include <cstdint>
 
-#include "ground_kernel.hpp"
+#include "core/camera/ground_kernel.hpp"
 #include "turf/lines.hpp"
 #include "turf/numerics.hpp"
 

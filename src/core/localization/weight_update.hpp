@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "bits.hpp"
+#include "core/numerics/bits.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 

@@ -2,7 +2,7 @@
 // the whole filter (a reciprocal) and a multiply a particle.
 #include <cstdint>
 
-#include "bits.hpp"
+#include "core/numerics/bits.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "weight_update.hpp"
