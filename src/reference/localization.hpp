@@ -14,7 +14,7 @@
 // (times kLikelihoodScale for the core's likelihood_q31).
 //
 // Two uses:
-//  - stage by stage (tests/test_localization_differential.cpp): each
+//  - stage by stage (tests/test_localization_differential*.cpp): each
 //    function takes the input the core's stage got, converted exactly
 //    (from_core), so that differences do not cascade;
 //  - whole (Filter, srl_step): a filter in double from the same seed and

@@ -1,0 +1,173 @@
+// Sensor Resetting Localization (include/turf/localization.hpp): weigh, the
+// line and landmark likelihoods (eq. 4.3.14-4.3.18) on cases worked out by
+// hand, and their tables.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "localization_fixtures.hpp"
+#include "turf/localization.hpp"
+#include "turf/tables.hpp"
+
+namespace turf {
+namespace {
+
+// ------------------------------------------------------------------ weigh
+
+TEST(Localization, LineLikelihoodPeaksAtTheTruthAndFollowsEq4314) {
+  const TruePose truth{-500, 200, 70};
+  const LineReading r = exact_line_reading(truth, 0, LineKind::wall);  // touch line 1, 700 mm away
+  const Pose at{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
+  likelihood_q31 l0 = 0;
+  ASSERT_EQ(line_likelihood(at, r, &l0), Status::ok);
+  // At the truth: the candidate's peak over the 8 walls, 1 / (2 pi s_l s_z) / 8.
+  const double sl = 0.0002 * 700 * 700 - 0.0869 * 700 + 19.695, sz = 0.0000007 * 700 * 700 + 0.0007 * 700 + 3.3993;
+  const double peak = 1.0 / (2 * kPi * sl * sz) / 8 * 2147483648.0;
+  EXPECT_NEAR(l0, peak, peak * 2e-3);
+  // One sigma_lambda nearer the wall: exp(-1/2) of it (sigma at the new lambda_j).
+  const Pose nearer{q4(truth.x), q4(truth.y + sl), at.theta};
+  likelihood_q31 l1 = 0;
+  ASSERT_EQ(line_likelihood(nearer, r, &l1), Status::ok);
+  const double lj = 700 - sl, slj = 0.0002 * lj * lj - 0.0869 * lj + 19.695,
+               szj = 0.0000007 * lj * lj + 0.0007 * lj + 3.3993;
+  const double expected = 1.0 / (2 * kPi * slj * szj) / 8 * std::exp(-sl * sl / (2 * slj * slj)) * 2147483648.0;
+  EXPECT_NEAR(l1, expected, expected * 5e-3);
+  // Turned by 2 sigma_zeta: exp(-2).
+  const Pose turned{at.x, at.y, angle_of(truth.theta + 2 * sz)};
+  likelihood_q31 l2 = 0;
+  ASSERT_EQ(line_likelihood(turned, r, &l2), Status::ok);
+  EXPECT_NEAR(l2, peak * std::exp(-2.0), peak * std::exp(-2.0) * 5e-3);
+  // 400 mm nearer (34 sd at lambda_j = 300 mm): 0.
+  const Pose far{q4(truth.x), q4(truth.y + 400), at.theta};
+  likelihood_q31 l3 = 1;
+  ASSERT_EQ(line_likelihood(far, r, &l3), Status::ok);
+  EXPECT_EQ(l3, 0u);
+}
+
+TEST(Localization, ZetaDifferencesWrapAroundTheCircle) {
+  // A reading at zeta = 179.9 deg against a candidate predicted at -179.9:
+  // 0.2 deg apart, not 359.8 (spec NOTE).
+  const TruePose truth{0, 0, -90 - 0.1};  // facing down: touch line 1 (y = 900) is behind, at 180 - 0.1
+  const LineReading exact = exact_line_reading(truth, 0, LineKind::wall);
+  const LineReading off{LineKind::wall, exact.lambda, exact.zeta + angle_of(0.2)};
+  likelihood_q31 a = 0, b = 0;
+  const Pose at{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
+  ASSERT_EQ(line_likelihood(at, exact, &a), Status::ok);
+  ASSERT_EQ(line_likelihood(at, off, &b), Status::ok);
+  EXPECT_GT(deg_of(exact.zeta) * deg_of(off.zeta), -1e9);  // (both defined)
+  EXPECT_GT(b, a * 0.99);  // 0.2 deg is 0.05 sigma_zeta: exp(-0.001)
+  EXPECT_LE(b, a);
+}
+
+TEST(Localization, EachKindWeighsItsOwnCandidates) {
+  const TruePose truth{-700, -100, 0};
+  const Pose at{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
+  const LineReading line = exact_line_reading(truth, 8, LineKind::line);  // penalty line 1 (x = -950), 250 mm
+  likelihood_q31 as_line = 0, as_unknown = 0, as_wall = 1;
+  ASSERT_EQ(line_likelihood(at, line, &as_line), Status::ok);
+  ASSERT_EQ(line_likelihood(at, LineReading{LineKind::unknown, line.lambda, line.zeta}, &as_unknown), Status::ok);
+  ASSERT_EQ(line_likelihood(at, LineReading{LineKind::wall, line.lambda, line.zeta}, &as_wall), Status::ok);
+  EXPECT_NEAR(as_unknown, as_line * 3.0 / 11.0, as_line * 0.01);  // 1/11 of the sum against 1/3
+  EXPECT_EQ(as_wall, 0u);  // no wall 250 mm away in that direction
+}
+
+TEST(Localization, WeighMultipliesTheWeightsByTheLikelihoods) {
+  Fixture fx;
+  ASSERT_EQ(init_uniform(9, kDefaultFilterParams, fx.filter.get()), Status::ok);
+  const LineReading r = exact_line_reading(TruePose{300, -200, 45}, 0, LineKind::wall);
+  WeighResult w{};
+  ASSERT_EQ(weigh_line(r, fx.filter.get(), fx.workspace.get(), &w), Status::ok);
+  ASSERT_GT(w.nonzero, 0);
+  EXPECT_GT(w.best, 0u);
+  EXPECT_LT(w.mean, w.best);
+  // w_i proportional to L_i (equal weights before): compare the largest two.
+  int a = -1, b = -1;
+  for (int i = 0; i < kParticleCount; ++i) {
+    if (fx.workspace->likelihood[i] == 0) {
+      EXPECT_EQ(fx.filter->particles[i].weight, 0u);
+      continue;
+    }
+    if (a < 0 || fx.workspace->likelihood[i] > fx.workspace->likelihood[a]) { b = a; a = i; }
+    else if (b < 0 || fx.workspace->likelihood[i] > fx.workspace->likelihood[b]) b = i;
+  }
+  ASSERT_GE(b, 0);
+  const double ratio_l = static_cast<double>(fx.workspace->likelihood[a]) / fx.workspace->likelihood[b];
+  const double ratio_w = static_cast<double>(fx.filter->particles[a].weight) / fx.filter->particles[b].weight;
+  EXPECT_NEAR(ratio_w, ratio_l, ratio_l * 1e-6);
+  const std::uint64_t sum = weight_sum(*fx.filter);
+  EXPECT_GE(sum, std::uint64_t{1} << 30);
+  EXPECT_LT(sum, std::uint64_t{1} << 31);
+}
+
+// kLineReach: for each interval, the least difference whose t reaches 4 at
+// the interval's smaller 1 / (sqrt 2 sigma), so that a pair at or beyond it
+// has t >= 4 whatever the interpolation gives, and one below it may not.
+TEST(Localization, LineReachIsTheLeastDifferenceWithTFour) {
+  constexpr std::uint64_t kFour = std::uint64_t{1} << 32;  // t = 4 in q30
+  for (int k = 0; k <= kLineNoiseSteps; ++k) {
+    const LineNoiseEntry &e = kLineNoise.e[k], &next = kLineNoise.e[k < kLineNoiseSteps ? k + 1 : k];
+    const std::uint64_t inv_l = std::min(e.inv_lambda_q30, next.inv_lambda_q30);
+    const std::uint64_t inv_z = std::min(e.inv_zeta_q30, next.inv_zeta_q30);
+    const LineReach& r = kLineReach.r[k];
+    EXPECT_GE(r.lambda_q4 * inv_l, kFour) << k;
+    EXPECT_LT((r.lambda_q4 - 1) * inv_l, kFour) << k;
+    EXPECT_GE(r.zeta * inv_z, kFour) << k;
+    EXPECT_LT((r.zeta - 1) * inv_z, kFour) << k;
+  }
+  // At 1 m: sigma_lambda 132.8 mm, sigma_zeta 4.80 deg; t = 4 at 5.66 sigma.
+  EXPECT_NEAR(kLineReach.r[62].lambda_q4 / 16.0, 4 * std::sqrt(2.0) * 132.8, 4 * std::sqrt(2.0) * 3.0);
+  EXPECT_NEAR(kLineReach.r[62].zeta * 360.0 / 1048576.0, 4 * std::sqrt(2.0) * 4.80, 0.2);
+}
+
+// weigh_line sums candidate by candidate over the cloud (weigh_line.cpp),
+// line_likelihood particle by particle: the same likelihoods to the bit.
+TEST(Localization, WeighLineGivesEachParticleItsLineLikelihood) {
+  Fixture fx;
+  ASSERT_EQ(init_uniform(21, kDefaultFilterParams, fx.filter.get()), Status::ok);
+  const TruePose truth{-250, 380, 160};
+  int nonzero = 0;
+  for (int j = 0; j < kFieldLineCount; ++j) {
+    for (LineKind kind : {LineKind::wall, LineKind::line, LineKind::unknown}) {
+      const LineReading r = exact_line_reading(truth, j, kind);
+      const ParticleFilter before = *fx.filter;
+      WeighResult w{};
+      ASSERT_EQ(weigh_line(r, fx.filter.get(), fx.workspace.get(), &w), Status::ok);
+      for (int i = 0; i < kParticleCount; ++i) {
+        likelihood_q31 one = 0;
+        ASSERT_EQ(line_likelihood(before.particles[i].pose, r, &one), Status::ok);
+        ASSERT_EQ(fx.workspace->likelihood[i], one) << "line " << j << " particle " << i;
+        nonzero += one != 0 ? 1 : 0;
+      }
+      *fx.filter = before;
+    }
+  }
+  EXPECT_GT(nonzero, 1000);  // the comparison saw real likelihoods, not only zeros
+}
+
+TEST(Localization, LandmarkLikelihoodPeaksAtTheTruth) {
+  const TruePose truth{200, 100, 30};
+  const LandmarkReading r = exact_landmark_reading(truth, 2);  // pink/yellow at (1350, 1100)
+  const Pose at{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
+  likelihood_q31 l0 = 0, l1 = 0, l2 = 0;
+  ASSERT_EQ(landmark_likelihood(at, r, kDefaultFilterParams, &l0), Status::ok);
+  const double d = mm_of(r.distance), sd = 0.15 * d, sb = 5.0;
+  const double peak = 1.0 / (2 * kPi * sd * sb) * 2147483648.0;
+  EXPECT_NEAR(l0, peak, peak * 3e-3);
+  // Turned by one bearing sd: exp(-1/2).
+  ASSERT_EQ(landmark_likelihood(Pose{at.x, at.y, angle_of(truth.theta + 5)}, r, kDefaultFilterParams, &l1),
+            Status::ok);
+  EXPECT_NEAR(l1, peak * std::exp(-0.5), peak * 5e-3);
+  // Another landmark's reading from here: nothing.
+  ASSERT_EQ(landmark_likelihood(at, exact_landmark_reading(truth, 3), kDefaultFilterParams, &l2), Status::ok);
+  likelihood_q31 other = 0;
+  ASSERT_EQ(landmark_likelihood(at, LandmarkReading{2, exact_landmark_reading(truth, 3).distance,
+                                                    exact_landmark_reading(truth, 3).bearing},
+                                kDefaultFilterParams, &other),
+            Status::ok);
+  EXPECT_EQ(other, 0u);
+}
+
+}  // namespace
+}  // namespace turf
