@@ -40,7 +40,11 @@ GTEST_CXXFLAGS := $(CXXSTD) -O2 -isystem $(GTEST_DIR)/include -I$(GTEST_DIR)
 
 CORE_SRC := $(sort $(wildcard src/core/*.cpp src/core/*/*.cpp))
 REF_SRC := $(sort $(wildcard src/reference/*.cpp))
+# Host I/O: JSON, files, frame files. Pictures (libpng) only in the host's CLI.
+PNG_SRC := src/host/png.cpp src/eval/pictures.cpp src/eval/field_picture.cpp
+HOST_SRC := $(filter-out $(PNG_SRC),$(sort $(wildcard src/host/*.cpp)))
 SIM_SRC := $(sort $(wildcard src/sim/*.cpp))
+EVAL_SRC := $(filter-out $(PNG_SRC),$(sort $(wildcard src/eval/*.cpp)))
 TEST_SRC := $(sort $(wildcard tests/*.cpp))
 CLI_SRC := $(sort $(wildcard src/cli/*.cpp))
 BENCH_SRC := $(sort $(wildcard bench/bench_*.cpp))
@@ -51,8 +55,8 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
 .PHONY: all test asan fuzz setup-fuzz check-core corpus size install uninstall bench cycles cycles-selftest demo experiments numerics-table plots pictures clean \
-  setup-gtest setup-cross setup-bench setup-plots setup-render
-all: build/host/libturf.a build/host/libturf_ref.a build/host/libturf_sim.a build/host/turf
+  setup-gtest setup-cross setup-bench setup-plots setup-host
+all: $(HOST_LIBS_host) build/host/turf
 
 setup-gtest:
 	@toolchain/setup gtest
@@ -81,8 +85,10 @@ build/$(1)/%.o: %.cpp $$(FLAG_FILES_$(1)) | $(call setup_for,$(1))
 
 build/$(1)/libturf.a: $(call objs,$(1),$(CORE_SRC))
 build/$(1)/libturf_ref.a: $(call objs,$(1),$(REF_SRC))
+build/$(1)/libturf_host.a: $(call objs,$(1),$(HOST_SRC))
 build/$(1)/libturf_sim.a: $(call objs,$(1),$(SIM_SRC))
-build/$(1)/libturf.a build/$(1)/libturf_ref.a build/$(1)/libturf_sim.a:
+build/$(1)/libturf_eval.a: $(call objs,$(1),$(EVAL_SRC))
+build/$(1)/libturf.a build/$(1)/libturf_ref.a build/$(1)/libturf_host.a build/$(1)/libturf_sim.a build/$(1)/libturf_eval.a:
 	@rm -f $$@
 	$$(AR_$(1)) rcs $$@ $$^
 
@@ -90,12 +96,16 @@ build/$(1)/gtest/%.o: $(GTEST_DIR)/src/%.cc $$(FLAG_FILES_$(1)) | $(call setup_f
 	@mkdir -p $$(@D)
 	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $(GTEST_CXXFLAGS) -c $$< -o $$@
 
-build/$(1)/turf_tests: $(call objs,$(1),$(TEST_SRC)) build/$(1)/libturf_sim.a build/$(1)/libturf_ref.a build/$(1)/libturf.a \
+build/$(1)/turf_tests: $(call objs,$(1),$(TEST_SRC)) $$(HOST_LIBS_$(1)) \
     build/$(1)/gtest/gtest-all.o build/$(1)/gtest/gtest_main.o
 	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) -o $$@ $$^ $$(LDFLAGS_$(1)) -pthread
 
--include $(patsubst %.o,%.d,$(call objs,$(1),$(CORE_SRC) $(REF_SRC) $(SIM_SRC) $(TEST_SRC) $(CLI_SRC) $(BENCH_SRC)))
+-include $(patsubst %.o,%.d,$(call objs,$(1),$(CORE_SRC) $(REF_SRC) $(HOST_SRC) $(PNG_SRC) $(SIM_SRC) $(EVAL_SRC) \
+  $(TEST_SRC) $(CLI_SRC) $(BENCH_SRC)))
 endef
+# The host-side libraries in link order (each uses only those after it).
+$(foreach a,$(ARCHS),$(eval HOST_LIBS_$(a) := build/$(a)/libturf_eval.a build/$(a)/libturf_sim.a \
+  build/$(a)/libturf_host.a build/$(a)/libturf_ref.a build/$(a)/libturf.a))
 $(foreach a,$(ARCHS),$(eval $(call arch_rules,$(a))))
 
 # ------------------------------------------------------------ fuzzing
@@ -108,11 +118,7 @@ $(foreach a,$(ARCHS),$(eval $(call arch_rules,$(a))))
 FUZZ_SECONDS := 10
 FUZZ_TARGETS := $(patsubst tests/fuzz/fuzz_%.cpp,%,$(sort $(wildcard tests/fuzz/fuzz_*.cpp)))
 FUZZ_PROGRAMS := $(foreach t,$(FUZZ_TARGETS),build/fuzz/fuzz_$(t))
-build/fuzz/fuzz_%: build/fuzz/tests/fuzz/fuzz_%.o build/fuzz/libturf_sim.a build/fuzz/libturf_ref.a build/fuzz/libturf.a
-	$(CXX_fuzz) -o $@ $^ $(LDFLAGS_fuzz)
-# The log reader's target also links the CLI's parser and its number helpers.
-build/fuzz/fuzz_localize_log: build/fuzz/tests/fuzz/fuzz_localize_log.o build/fuzz/src/cli/localize_log.o \
-    build/fuzz/src/cli/args.o build/fuzz/libturf_sim.a build/fuzz/libturf_ref.a build/fuzz/libturf.a
+build/fuzz/fuzz_%: build/fuzz/tests/fuzz/fuzz_%.o $(HOST_LIBS_fuzz)
 	$(CXX_fuzz) -o $@ $^ $(LDFLAGS_fuzz)
 -include $(patsubst %.cpp,build/fuzz/%.d,$(sort $(wildcard tests/fuzz/fuzz_*.cpp)))
 setup-fuzz:
@@ -166,13 +172,16 @@ uninstall:
 	@toolchain/install uninstall $(TARGET) $(PREFIX)
 
 # ------------------------------------------------------------ host tools
-build/host/turf: $(call objs,host,$(CLI_SRC)) build/host/libturf_sim.a build/host/libturf_ref.a build/host/libturf.a
-	$(CXX_host) -o $@ $^ -lpng
+build/host/turf: $(call objs,host,$(CLI_SRC) $(PNG_SRC)) $(HOST_LIBS_host)
+	$(CXX_host) -o $@ $^ -lpng -pthread
 
-# The CLI writes PNG pictures through Debian's libpng.
-$(call objs,host,$(CLI_SRC)): | setup-render
-setup-render:
-	@toolchain/setup render
+# The host side reads and writes JSON through nlohmann-json, command lines
+# through CLI11, PNG pictures through libpng (Debian's packages; the core and
+# the target program never see them).
+$(foreach a,$(ARCHS),$(call objs,$(a),$(HOST_SRC) $(PNG_SRC) $(SIM_SRC) $(EVAL_SRC) $(CLI_SRC) $(TEST_SRC))): | setup-host
+$(patsubst %.cpp,build/fuzz/%.o,$(wildcard tests/fuzz/*.cpp)): | setup-host
+setup-host:
+	@toolchain/setup host
 
 build/host/cyclecount: toolchain/cyclecount.cpp
 	@mkdir -p $(@D)

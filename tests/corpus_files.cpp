@@ -1,56 +1,35 @@
 #include "corpus_files.hpp"
 
-#include <cmath>
-#include <cstdio>
-
-#include "sim/frame_files.hpp"
+#include "eval/corpus_index.hpp"
+#include "host/frame_files.hpp"
+#include "turf/names.hpp"
 
 namespace turf {
 namespace testing {
 
 bool corpus_names(const std::string& dir, std::vector<std::string>* names, std::string* error) {
-  sim::Json index;
-  std::string text;
-  // index.json has no camera state: parse it as plain JSON.
-  std::FILE* f = std::fopen((dir + "/index.json").c_str(), "rb");
-  if (f == nullptr) {
-    *error = dir + "/index.json: cannot open (make corpus renders it)";
-    return false;
-  }
-  char buf[65536];
-  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) > 0;) text.append(buf, n);
-  std::fclose(f);
-  if (!sim::parse_json(text, &index, error)) return false;
-  const sim::Json* frames = index.find("frames");
-  if (frames == nullptr || frames->type() != sim::Json::Type::array) {
-    *error = dir + "/index.json: no frames";
+  eval::CorpusIndex index;
+  eval::Failure f;
+  if (!eval::read_corpus_index(dir, &index, &f)) {
+    *error = f.error;
     return false;
   }
   names->clear();
-  for (const sim::Json& e : frames->items()) names->push_back(e.find("name")->as_string());
+  for (const eval::CorpusIndex::Entry& e : index.frames) names->push_back(e.name);
   return true;
 }
 
 bool load_corpus_file(const std::string& dir, const std::string& name, CorpusFile* out, std::string* error) {
   const std::string pam = dir + "/" + name + ".pam";
-  if (!sim::read_frame(pam, &out->frame, error)) return false;
-  if (!sim::read_sidecar(sim::sidecar_path(pam), &out->reading, &out->side, error)) return false;
+  if (!host::read_frame(pam, &out->frame, error)) return false;
+  if (!host::read_sidecar(host::sidecar_path(pam), &out->reading, &out->side, error)) return false;
   out->name = name;
-  const sim::Json* scenario = out->side.find("scenario");
-  out->scenario = scenario != nullptr ? scenario->as_string() : "";
-  const sim::Json* camera = out->side.find("camera");
-  out->kind = camera != nullptr && camera->as_string() == "thesis" ? CameraKind::thesis : CameraKind::pinhole;
+  const host::Json* scenario = host::member(out->side, "scenario");
+  out->scenario = scenario != nullptr && scenario->is_string() ? scenario->get<std::string>() : "";
+  const host::Json* camera = host::member(out->side, "camera");
+  out->kind = CameraKind::pinhole;
+  if (camera != nullptr && camera->is_string()) enum_from_name(camera->get<std::string>().c_str(), &out->kind);
   return true;
-}
-
-HeadAngles reading_head(const sim::CameraState& s) {
-  const auto q16 = [](double deg) { return static_cast<std::int32_t>(std::floor(deg * 65536.0 + 0.5)); };
-  return head_angles_from_deg_q16(q16(s.tilt_deg), q16(s.pan_deg), q16(s.roll_deg));
-}
-
-LegHeights reading_legs(const sim::CameraState& s) {
-  const auto q4 = [](double mm) { return static_cast<mm_q4>(std::floor(mm * kMmOne + 0.5)); };
-  return LegHeights{q4(s.legs_mm[0]), q4(s.legs_mm[1]), q4(s.legs_mm[2])};
 }
 
 int corpus_stride() {

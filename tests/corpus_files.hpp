@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/json.hpp"
-#include "sim/render.hpp"
+#include "host/camera_state.hpp"
+#include "host/json.hpp"
 #include "turf/camera.hpp"
 #include "turf/frame.hpp"
 
@@ -21,19 +21,15 @@ constexpr const char* kCorpusDir = "build/corpus";
 struct CorpusFile {
   std::string name, scenario;
   Frame frame;
-  sim::CameraState reading;  // the side file's camera state (the robot's reading)
+  host::CameraState reading;  // the side file's camera state (the robot's reading)
   CameraKind kind;
-  sim::Json side;            // the whole side file (truth, params)
+  host::Json side;            // the whole side file (truth, params)
 };
 
 // The frames of DIR/index.json, in its order; false with a message when the
 // corpus is missing (run `make corpus`).
 bool corpus_names(const std::string& dir, std::vector<std::string>* names, std::string* error);
 bool load_corpus_file(const std::string& dir, const std::string& name, CorpusFile* out, std::string* error);
-
-// The reading in the core's formats (rounded as the CLI rounds).
-HeadAngles reading_head(const sim::CameraState& s);
-LegHeights reading_legs(const sim::CameraState& s);
 
 // Every `stride`-th frame under qemu (where a full pass is slow), every frame on the host.
 int corpus_stride();

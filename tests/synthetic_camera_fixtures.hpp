@@ -14,7 +14,7 @@ namespace {
 
 inline RenderRequest line400(double tilt, double pan, const RenderSettings& settings) {
   RenderRequest r;
-  r.pose = Pose{-550, 0, -150};
+  r.pose = FieldPose{-550, 0, -150};
   r.reading = CameraState{tilt, pan, 0, {{80, 75, 125}}};
   r.settings = settings;
   r.seed = 7;

@@ -3,7 +3,7 @@
 
 #include <cstdio>
 
-#include "reference/error_analysis.hpp"
+#include "eval/error_analysis.hpp"
 
 namespace turf {
 namespace {
@@ -13,8 +13,8 @@ namespace {
 // one the thesis computed with, must land near that; the pinhole model has a
 // longer focal length, so its reach is longer.
 TEST(ErrorAnalysis, OnePixelTenPercentDistance) {
-  const double thesis = ref::ten_percent_distance(ref::pixel_shift_errors(CameraKind::thesis, 0.1));
-  const double pinhole = ref::ten_percent_distance(ref::pixel_shift_errors(CameraKind::pinhole, 0.1));
+  const double thesis = eval::ten_percent_distance(eval::pixel_shift_errors(CameraKind::thesis, 0.1));
+  const double pinhole = eval::ten_percent_distance(eval::pixel_shift_errors(CameraKind::pinhole, 0.1));
   std::printf("  one-pixel error within 10%%: up to %.0f mm (printed model), %.0f mm (pinhole)\n", thesis, pinhole);
   EXPECT_GT(thesis, 1300.0);
   EXPECT_LT(thesis, 1700.0);
@@ -25,8 +25,8 @@ TEST(ErrorAnalysis, OnePixelTenPercentDistance) {
 // monotonic; right below the lens the one-pixel error dips slightly), and
 // a leg-height error is negligible near the robot but dominates past 1 m.
 TEST(ErrorAnalysis, ErrorsGrowWithDistance) {
-  for (const auto& samples : {ref::pixel_shift_errors(CameraKind::pinhole, 0.5),
-                              ref::leg_height_errors(CameraKind::pinhole, ref::LegShift::front_legs_down, 2.0, 0.5)}) {
+  for (const auto& samples : {eval::pixel_shift_errors(CameraKind::pinhole, 0.5),
+                              eval::leg_height_errors(CameraKind::pinhole, eval::LegShift::front_legs_down, 2.0, 0.5)}) {
     ASSERT_GT(samples.size(), 20u);
     // The sweep raises the tilt, so the distance grows along it.
     for (std::size_t i = 1; i < samples.size(); ++i) {
@@ -36,8 +36,8 @@ TEST(ErrorAnalysis, ErrorsGrowWithDistance) {
       }
     }
   }
-  const auto legs = ref::leg_height_errors(CameraKind::pinhole, ref::LegShift::right_front_down_left_rear_up, 2.0, 0.5);
-  for (const ref::ErrorSample& s : legs) {
+  const auto legs = eval::leg_height_errors(CameraKind::pinhole, eval::LegShift::right_front_down_left_rear_up, 2.0, 0.5);
+  for (const eval::ErrorSample& s : legs) {
     if (s.distance_mm < 300) {
       EXPECT_LT(s.error_mm, 0.05 * s.distance_mm) << s.tilt_deg;
     }

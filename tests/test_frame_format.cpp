@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/frame_files.hpp"
+#include "host/frame_files.hpp"
 #include "turf/frame.hpp"
 
 namespace turf {
@@ -63,22 +63,20 @@ TEST(FrameFormat, RoundTripThroughFiles) {
   const std::string path = "turf_test_frame.pam";
   const Frame f = pattern();
   std::string error;
-  ASSERT_TRUE(sim::write_frame(path, f, &error)) << error;
+  ASSERT_TRUE(host::write_frame(path, f, &error)) << error;
   Frame back{};
-  ASSERT_TRUE(sim::read_frame(path, &back, &error)) << error;
+  ASSERT_TRUE(host::read_frame(path, &back, &error)) << error;
   EXPECT_EQ(std::memcmp(&f, &back, sizeof f), 0);
-  sim::Json side = sim::Json::object();
-  side.set("tilt_deg", sim::Json::number(-12.5)).set("pan_deg", sim::Json::number(30)).set("roll_deg", sim::Json::number(0));
-  side.set("legs_mm", sim::Json::array().push(sim::Json::number(80)).push(sim::Json::number(75)).push(sim::Json::number(125)));
-  ASSERT_TRUE(sim::write_sidecar(sim::sidecar_path(path), side, &error)) << error;
-  sim::CameraState state;
-  sim::Json all;
-  ASSERT_TRUE(sim::read_sidecar(sim::sidecar_path(path), &state, &all, &error)) << error;
+  const host::Json side = {{"tilt_deg", -12.5}, {"pan_deg", 30}, {"roll_deg", 0}, {"legs_mm", {80, 75, 125}}};
+  ASSERT_TRUE(host::write_sidecar(host::sidecar_path(path), side, &error)) << error;
+  host::CameraState state;
+  host::Json all;
+  ASSERT_TRUE(host::read_sidecar(host::sidecar_path(path), &state, &all, &error)) << error;
   EXPECT_EQ(state.tilt_deg, -12.5);
   EXPECT_EQ(state.legs_mm[2], 125);
-  EXPECT_EQ(all.dump(), side.dump());
+  EXPECT_EQ(host::dump_json(all), host::dump_json(side));
   std::remove(path.c_str());
-  std::remove(sim::sidecar_path(path).c_str());
+  std::remove(host::sidecar_path(path).c_str());
 }
 
 struct Malformed {
@@ -138,10 +136,10 @@ TEST(FrameFormat, FileMessagesSayWhatIsWrong) {
   }
   Frame f{};
   std::string error;
-  EXPECT_FALSE(sim::read_frame(path, &f, &error));
+  EXPECT_FALSE(host::read_frame(path, &f, &error));
   EXPECT_NE(error.find("truncated_frame: pixel data truncated (100 of 21120 bytes after the header)"), std::string::npos)
       << error;
-  EXPECT_FALSE(sim::read_frame("no/such/file.pam", &f, &error));
+  EXPECT_FALSE(host::read_frame("no/such/file.pam", &f, &error));
   EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
   std::remove(path.c_str());
 }
@@ -149,24 +147,26 @@ TEST(FrameFormat, FileMessagesSayWhatIsWrong) {
 TEST(FrameFormat, BadSideFilesAreRejectedWithAReason) {
   const std::string path = "turf_test_side.json";
   const std::pair<const char*, const char*> cases[] = {
-      {"{\"tilt_deg\": 1, \"pan_deg\": 2,, }", "bad JSON: line 1, column 30: expected a key in quotes"},
+      {"{\"tilt_deg\": 1, \"pan_deg\": 2,, }", "bad JSON: line 1, column 30: syntax error while parsing object key"},
       {"{\"tilt_deg\": 1,\n \"pan_deg\": 2, \"roll_deg\": 3, \"legs_mm\": [1, 2, 3]", "bad JSON: line 2, column"},
       {"[1, 2]", "must be a JSON object"},
       {"{\"pan_deg\": 2, \"roll_deg\": 3, \"legs_mm\": [1, 2, 3]}", "\"tilt_deg\" must be a number"},
       {"{\"tilt_deg\": \"up\", \"pan_deg\": 2, \"roll_deg\": 3, \"legs_mm\": [1, 2, 3]}", "\"tilt_deg\" must be a number"},
       {"{\"tilt_deg\": 1, \"pan_deg\": 2, \"roll_deg\": 3, \"legs_mm\": [1, 2]}", "\"legs_mm\" must be an array of 3"},
       {"{\"tilt_deg\": 1, \"pan_deg\": 2, \"roll_deg\": 3, \"legs_mm\": [1, 2, 3], \"truth\": 5}", "\"truth\" must be an object"},
-      {"{\"tilt_deg\": 1, \"tilt_deg\": 2}", "duplicate key"},
-      {"{\"tilt_deg\": 1e999}", "bad number"},
+      {"{\"tilt_deg\": 1, \"tilt_deg\": 2}", "bad JSON: line 1, column 27: duplicate key \"tilt_deg\""},
+      {"{\"tilt_deg\": 1e999}", "number overflow"},
+      {"[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]",
+       "nesting too deep"},
   };
   for (const auto& c : cases) {
     {
       std::ofstream out(path);
       out << c.first;
     }
-    sim::CameraState state;
+    host::CameraState state;
     std::string error;
-    EXPECT_FALSE(sim::read_sidecar(path, &state, nullptr, &error)) << c.first;
+    EXPECT_FALSE(host::read_sidecar(path, &state, nullptr, &error)) << c.first;
     EXPECT_NE(error.find(c.second), std::string::npos) << error;
   }
   std::remove(path.c_str());

@@ -117,7 +117,7 @@ LineDigests digest_line_frames() {
     CameraModel model{};
     CameraTransform t{};
     (void)make_camera_model(kErs1100Camera, file->kind, &model);
-    (void)camera_transform(kErs1100, testing::reading_head(file->reading), testing::reading_legs(file->reading), &t);
+    (void)camera_transform(kErs1100, host::head_angles(file->reading), host::leg_heights(file->reading), &t);
     LineResult r{};
     lines.add(static_cast<std::uint32_t>(extract_lines(file->frame, t, model, kDefaultLineParams, w.get(), &r)));
     const EdgePoints& p = w->points;
@@ -165,7 +165,7 @@ std::uint64_t digest_robots() {
     CameraModel model{};
     CameraTransform t{};
     (void)make_camera_model(kErs1100Camera, file->kind, &model);
-    (void)camera_transform(kErs1100, testing::reading_head(file->reading), testing::reading_legs(file->reading), &t);
+    (void)camera_transform(kErs1100, host::head_angles(file->reading), host::leg_heights(file->reading), &t);
     for (const FootRule rule : {FootRule::pixel, FootRule::edge}) {
       d.add(static_cast<std::uint32_t>(extract_robots(file->frame, t, model, rule, w.get(), r.get())));
       d.add(r->count);
@@ -250,8 +250,8 @@ std::uint64_t digest_process_frame() {
     FrameSettings settings{};
     (void)make_frame_settings(file->kind, &settings);
     FrameInput in{};
-    in.head = testing::reading_head(file->reading);
-    in.legs = testing::reading_legs(file->reading);
+    in.head = host::head_angles(file->reading);
+    in.legs = host::leg_heights(file->reading);
     in.odometry = Odometry{0, 60 * kMmOne, angle_from_deg(step % 2 == 0 ? 5 : -5)};
     if (step % 3 == 0) in.landmarks[in.landmark_count++] = LandmarkReading{step % kLandmarkCount, 800 * kMmOne, angle_from_deg(-20)};
     d.add(static_cast<std::uint32_t>(process_frame(file->frame, in, settings, filter.get(), w.get(), r.get())));

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "corpus_files.hpp"
+#include "eval/lines_matching.hpp"
 #include "turf/lines.hpp"
 
 namespace turf {
@@ -24,16 +25,15 @@ struct Edge {
   double x0, y0, x1, y1;
 };
 
-std::vector<Edge> truth_edges(const sim::Json& side) {
+// The truth's line edges in the image (the side file read as the experiments read it).
+std::vector<Edge> truth_edges(const host::Json& side) {
+  std::vector<eval::TruthEdge> edges;
+  std::string error;
+  EXPECT_TRUE(eval::truth_edges(side, &edges, &error)) << error;
   std::vector<Edge> out;
-  const sim::Json* lines = side.find("truth")->find("lines");
-  for (const sim::Json& line : lines->items()) {
-    for (const sim::Json& e : line.find("edges")->items()) {
-      const sim::Json* seg = e.find("segment_px");
-      if (e.find("which")->as_string() == "centre" || seg->type() != sim::Json::Type::array) continue;
-      const auto& v = seg->items();
-      out.push_back(Edge{v[0].as_number(), v[1].as_number(), v[2].as_number(), v[3].as_number()});
-    }
+  for (const eval::TruthEdge& e : edges) {
+    if (e.which == "centre" || !e.in_image) continue;
+    out.push_back(Edge{e.segment_px[0], e.segment_px[1], e.segment_px[2], e.segment_px[3]});
   }
   return out;
 }

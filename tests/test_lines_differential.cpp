@@ -83,8 +83,8 @@ void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace
   CameraModel model{};
   CameraTransform transform{};
   ref::Transform ref_transform{};
-  const HeadAngles head = testing::reading_head(f.reading);
-  const LegHeights legs = testing::reading_legs(f.reading);
+  const HeadAngles head = host::head_angles(f.reading);
+  const LegHeights legs = host::leg_heights(f.reading);
   ASSERT_EQ(make_camera_model(kErs1100Camera, f.kind, &model), Status::ok);
   ASSERT_EQ(camera_transform(kErs1100, head, legs, &transform), Status::ok) << at;
   ASSERT_EQ(ref::camera_transform(kErs1100, head, legs, &ref_transform), Status::ok) << at;
@@ -176,8 +176,8 @@ TEST(LinesDifferential, WhatFixedPointCostsAgainstTheIdealReference) {
   std::vector<double> lambda_diffs, zeta_diffs;
   for (std::size_t i = 0; i < names.size(); i += static_cast<std::size_t>(testing::corpus_stride())) {
     ASSERT_TRUE(testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) << error;
-    const HeadAngles head = testing::reading_head(file->reading);
-    const LegHeights legs = testing::reading_legs(file->reading);
+    const HeadAngles head = host::head_angles(file->reading);
+    const LegHeights legs = host::leg_heights(file->reading);
     CameraModel model{};
     CameraTransform t{};
     ref::Transform rt{};

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "reference/numerics_accuracy.hpp"
+#include "eval/numerics_accuracy.hpp"
 #include "reference/numerics_grid.hpp"
 #include "turf/numerics.hpp"
 
@@ -15,7 +15,7 @@ namespace turf {
 namespace {
 
 // Prints the worst error (the figures of docs/numerics.md) and checks it.
-void expect_accurate(const ref::Accuracy& a) {
+void expect_accurate(const eval::Accuracy& a) {
   std::printf("  %-16s worst |error| %.3g %s over %llu points (at %s); promised <= %.3g, required <= %.3g\n",
               a.function.c_str(), a.worst, a.unit.c_str(), static_cast<unsigned long long>(a.points),
               a.worst_at.empty() ? "-" : a.worst_at.c_str(), a.promised, a.required);
@@ -25,16 +25,16 @@ void expect_accurate(const ref::Accuracy& a) {
   EXPECT_GT(a.points, 0u);
 }
 
-TEST(Numerics, SinMatchesLibm) { expect_accurate(ref::sin_accuracy()); }
-TEST(Numerics, CosMatchesLibm) { expect_accurate(ref::cos_accuracy()); }
-TEST(Numerics, SincosMatchesLibmAndSinCos) { expect_accurate(ref::sincos_accuracy()); }
-TEST(Numerics, Atan2MatchesLibm) { expect_accurate(ref::atan2_accuracy()); }
-TEST(Numerics, Isqrt32IsExactFloor) { expect_accurate(ref::isqrt32_accuracy()); }
-TEST(Numerics, Isqrt64IsExactFloor) { expect_accurate(ref::isqrt64_accuracy()); }
-TEST(Numerics, ExpNegMatchesLibm) { expect_accurate(ref::exp_neg_accuracy()); }
-TEST(Numerics, Udiv64By32IsExact) { expect_accurate(ref::udiv64_32_accuracy()); }
-TEST(Numerics, Div64RoundIsExactlyRounded) { expect_accurate(ref::div64_round_accuracy()); }
-TEST(Numerics, DivRoundIsExactlyRounded) { expect_accurate(ref::div_round_accuracy()); }
+TEST(Numerics, SinMatchesLibm) { expect_accurate(eval::sin_accuracy()); }
+TEST(Numerics, CosMatchesLibm) { expect_accurate(eval::cos_accuracy()); }
+TEST(Numerics, SincosMatchesLibmAndSinCos) { expect_accurate(eval::sincos_accuracy()); }
+TEST(Numerics, Atan2MatchesLibm) { expect_accurate(eval::atan2_accuracy()); }
+TEST(Numerics, Isqrt32IsExactFloor) { expect_accurate(eval::isqrt32_accuracy()); }
+TEST(Numerics, Isqrt64IsExactFloor) { expect_accurate(eval::isqrt64_accuracy()); }
+TEST(Numerics, ExpNegMatchesLibm) { expect_accurate(eval::exp_neg_accuracy()); }
+TEST(Numerics, Udiv64By32IsExact) { expect_accurate(eval::udiv64_32_accuracy()); }
+TEST(Numerics, Div64RoundIsExactlyRounded) { expect_accurate(eval::div64_round_accuracy()); }
+TEST(Numerics, DivRoundIsExactlyRounded) { expect_accurate(eval::div_round_accuracy()); }
 
 // ---- sin / cos: exact identities of the octant reduction
 

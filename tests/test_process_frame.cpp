@@ -30,8 +30,8 @@ std::unique_ptr<Fixture> make_fixture() {
 
 FrameInput input_for(const testing::CorpusFile& file, std::int32_t step) {
   FrameInput in{};
-  in.head = testing::reading_head(file.reading);
-  in.legs = testing::reading_legs(file.reading);
+  in.head = host::head_angles(file.reading);
+  in.legs = host::leg_heights(file.reading);
   in.odometry = Odometry{3 * kMmOne, 50 * kMmOne, angle_from_deg(step % 2 == 0 ? 4 : -4)};
   if (step % 3 == 0) in.landmarks[in.landmark_count++] = LandmarkReading{step % kLandmarkCount, 900 * kMmOne, angle_from_deg(10)};
   return in;

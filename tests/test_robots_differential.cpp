@@ -48,8 +48,8 @@ TEST(RobotsDifferential, CoreMatchesTheReferenceStageByStage) {
     CameraModel model{};
     CameraTransform transform{};
     ref::Transform ref_transform{};
-    const HeadAngles head = testing::reading_head(file->reading);
-    const LegHeights legs = testing::reading_legs(file->reading);
+    const HeadAngles head = host::head_angles(file->reading);
+    const LegHeights legs = host::leg_heights(file->reading);
     ASSERT_EQ(make_camera_model(kErs1100Camera, file->kind, &model), Status::ok);
     ASSERT_EQ(camera_transform(kErs1100, head, legs, &transform), Status::ok);
     ASSERT_EQ(ref::camera_transform(kErs1100, head, legs, &ref_transform), Status::ok);
@@ -88,7 +88,7 @@ TEST(RobotsDifferential, CoreMatchesTheReferenceStageByStage) {
       for (const FootRule rule : {FootRule::pixel, FootRule::edge}) {
         RobotObservation o{};
         const Status so = observe_foot(f, rule, transform, model, &o);
-        const ref::ObservationD ro = ref::observe_foot(s, rule, ref_transform, kErs1100Camera, file->kind);
+        const ref::FootObservationD ro = ref::observe_foot(s, rule, ref_transform, kErs1100Camera, file->kind);
         ASSERT_EQ(so, ro.status) << at;
         if (so != Status::ok) continue;
         ++ground;

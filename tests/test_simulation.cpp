@@ -51,14 +51,14 @@ TEST(SimWalker, ANoiselessStepMovesThenTurns) {
   const GaitModel exact{1, 0, 0, 0, 0, 0, 0};
   Random rng{1};
   // Facing +y (theta 90): forward is +y, the right is +x.
-  const Pose p = walk(Pose{100, 200, 90}, Command{10, 80, 30}, exact, Gait{1, 0}, &rng);
+  const FieldPose p = walk(FieldPose{100, 200, 90}, Command{10, 80, 30}, exact, Gait{1, 0}, &rng);
   EXPECT_NEAR(p.x_mm, 110, 1e-9);
   EXPECT_NEAR(p.y_mm, 280, 1e-9);
   EXPECT_NEAR(p.theta_deg, 120, 1e-9);
   // The stride scales the translation only; standing never moves.
-  const Pose s = walk(Pose{0, 0, 0}, forward_step(0), exact, Gait{0.5, 0}, &rng);
+  const FieldPose s = walk(FieldPose{0, 0, 0}, forward_step(0), exact, Gait{0.5, 0}, &rng);
   EXPECT_NEAR(s.x_mm, 40, 1e-9);
-  const Pose still = walk(Pose{1, 2, 3}, kStand, GaitModel{}, Gait{0.9, 1}, &rng);
+  const FieldPose still = walk(FieldPose{1, 2, 3}, kStand, GaitModel{}, Gait{0.9, 1}, &rng);
   EXPECT_EQ(still.x_mm, 1);
   EXPECT_EQ(still.theta_deg, 3);
   EXPECT_EQ(wrap_deg(190), -170);
@@ -72,7 +72,7 @@ TEST(SimWalker, TheGaitNoiseHasTheFiltersSpread) {
   const int n = 4000;
   double sx = 0, sxx = 0, sy = 0, syy = 0, st = 0, stt = 0;
   for (int k = 0; k < n; ++k) {
-    const Pose p = walk(Pose{0, 0, 90}, Command{0, 80, 20}, m, Gait{1, 0}, &rng);
+    const FieldPose p = walk(FieldPose{0, 0, 90}, Command{0, 80, 20}, m, Gait{1, 0}, &rng);
     sx += p.x_mm, sxx += p.x_mm * p.x_mm, sy += p.y_mm, syy += p.y_mm * p.y_mm;
     st += p.theta_deg - 110, stt += (p.theta_deg - 110) * (p.theta_deg - 110);
   }
@@ -111,12 +111,12 @@ TEST(SimView, FeaturesAreTheirInFieldSegments) {
 
 TEST(SimView, LambdaAndZetaFromThePose) {
   double lambda = 0, zeta = 0;
-  line_from_pose(Pose{500, 0, 0}, 9, &lambda, &zeta);  // facing penalty line 2
+  line_from_pose(FieldPose{500, 0, 0}, 9, &lambda, &zeta);  // facing penalty line 2
   EXPECT_NEAR(lambda, 450, 1e-9);
   EXPECT_NEAR(zeta, 0, 1e-9);
-  line_from_pose(Pose{500, 0, 90}, 9, &lambda, &zeta);  // the line on the right
+  line_from_pose(FieldPose{500, 0, 90}, 9, &lambda, &zeta);  // the line on the right
   EXPECT_NEAR(zeta, -90, 1e-9);
-  line_from_pose(Pose{500, 0, 180}, 9, &lambda, &zeta);  // behind
+  line_from_pose(FieldPose{500, 0, 180}, 9, &lambda, &zeta);  // behind
   EXPECT_NEAR(std::fabs(zeta), 180, 1e-9);
   // Eq. 4.3.12-4.3.13 at 400 mm.
   EXPECT_NEAR(sigma_lambda_mm(400), 16.935, 1e-9);
@@ -134,7 +134,7 @@ TEST(SimView, WhatTheCameraSees) {
   EXPECT_FALSE(sees_point(view, 900, 500, 0));  // far to the right
   // From (500, 0) facing +x, penalty line 2 is in view over its middle part,
   // the halfway line (behind) not at all.
-  const Pose p{500, 0, 0};
+  const FieldPose p{500, 0, 0};
   EXPECT_GT(visible_length_mm(view, p, 9), 300);
   EXPECT_LT(visible_length_mm(view, p, 9), 1800);
   EXPECT_EQ(visible_length_mm(view, p, 10), 0);
@@ -145,17 +145,17 @@ TEST(SimView, WhatTheCameraSees) {
 }
 
 TEST(SimView, Footprints) {
-  EXPECT_TRUE(footprints_overlap(Pose{0, 0, 0}, Pose{0, 0, 0}));
-  EXPECT_TRUE(footprints_overlap(Pose{0, 0, 0}, Pose{100, 50, 90}));  // its left legs over the head
-  EXPECT_FALSE(footprints_overlap(Pose{0, 0, 0}, Pose{200, 50, 90}));
-  EXPECT_FALSE(footprints_overlap(Pose{0, 0, 0}, Pose{500, 0, 0}));
-  EXPECT_FALSE(footprints_overlap(Pose{0, 0, 90}, Pose{120, 0, 90}));  // side by side, 10 mm apart
+  EXPECT_TRUE(footprints_overlap(FieldPose{0, 0, 0}, FieldPose{0, 0, 0}));
+  EXPECT_TRUE(footprints_overlap(FieldPose{0, 0, 0}, FieldPose{100, 50, 90}));  // its left legs over the head
+  EXPECT_FALSE(footprints_overlap(FieldPose{0, 0, 0}, FieldPose{200, 50, 90}));
+  EXPECT_FALSE(footprints_overlap(FieldPose{0, 0, 0}, FieldPose{500, 0, 0}));
+  EXPECT_FALSE(footprints_overlap(FieldPose{0, 0, 90}, FieldPose{120, 0, 90}));  // side by side, 10 mm apart
   double x = 0, y = 0;
-  nearest_footprint_point(Pose{0, 0, 90}, 0, 1000, &x, &y);  // the head's front edge
+  nearest_footprint_point(FieldPose{0, 0, 90}, 0, 1000, &x, &y);  // the head's front edge
   EXPECT_NEAR(x, 0, 1e-9);
   EXPECT_NEAR(y, 90, 1e-9);
   for (int k = 0; k < kFootprintOutlinePoints; ++k) {
-    footprint_outline_point(Pose{0, 0, 90}, k, &x, &y);
+    footprint_outline_point(FieldPose{0, 0, 90}, k, &x, &y);
     const bool on_edge = std::fabs(std::fabs(x) - 55) < 1e-9 || std::fabs(y - 90) < 1e-9 || std::fabs(y + 160) < 1e-9;
     EXPECT_TRUE(on_edge) << k;
   }
@@ -172,7 +172,7 @@ TEST(SimObserve, ModelledReadingsCarryTheThesisNoise) {
   const int n = 400;
   for (int k = 0; k < n; ++k) {
     std::vector<SeenLine> seen;
-    model_lines(Pose{500, 0, 0}, head, looking, &rng, &seen);
+    model_lines(FieldPose{500, 0, 0}, head, looking, &rng, &seen);
     ASSERT_EQ(seen.size(), 1u);
     EXPECT_EQ(seen[0].feature, 9);
     EXPECT_EQ(seen[0].reading.kind, LineKind::line);
@@ -183,16 +183,16 @@ TEST(SimObserve, ModelledReadingsCarryTheThesisNoise) {
   // Unknown kind, as the thesis's simulator; nothing when not looking.
   looking.kinds_known = false;
   std::vector<SeenLine> seen;
-  model_lines(Pose{500, 0, 0}, head, looking, &rng, &seen);
+  model_lines(FieldPose{500, 0, 0}, head, looking, &rng, &seen);
   ASSERT_EQ(seen.size(), 1u);
   EXPECT_EQ(seen[0].reading.kind, LineKind::unknown);
   looking.lines = false;
   seen.clear();
-  model_lines(Pose{500, 0, 0}, head, looking, &rng, &seen);
+  model_lines(FieldPose{500, 0, 0}, head, looking, &rng, &seen);
   EXPECT_TRUE(seen.empty());
   // A robot 600 mm ahead is seen at about 600 - 90 mm (its nearest point, the head).
   std::vector<SeenRobot> robots;
-  model_robots(Pose{0, 0, 0}, head, {OtherRobot{Pose{600, 0, 90}, Team::red}}, &rng, &robots);
+  model_robots(FieldPose{0, 0, 0}, head, {OtherRobot{FieldPose{600, 0, 90}, Team::red}}, &rng, &robots);
   ASSERT_EQ(robots.size(), 1u);
   EXPECT_NEAR(robots[0].y_mm, 545, 0.2 * 545);
 }
@@ -212,14 +212,14 @@ TEST(SimReturn, TheBehaviourRules) {
   EXPECT_EQ(first.dy_mm, 0);
   EXPECT_EQ(first.dtheta_deg, -kMaxSpotTurnDeg);
   // Facing the goal: walk.
-  EXPECT_EQ(return_behaviour(Pose{0, 0, 0}, false, 0).dy_mm, kStepLengthMm);
+  EXPECT_EQ(return_behaviour(FieldPose{0, 0, 0}, false, 0).dy_mm, kStepLengthMm);
   // A robot on the right: step left; on the left: step right.
-  EXPECT_LT(return_behaviour(Pose{0, 0, 0}, true, 100).dx_mm, 0);
-  EXPECT_GT(return_behaviour(Pose{0, 0, 0}, true, -100).dx_mm, 0);
+  EXPECT_LT(return_behaviour(FieldPose{0, 0, 0}, true, 100).dx_mm, 0);
+  EXPECT_GT(return_behaviour(FieldPose{0, 0, 0}, true, -100).dx_mm, 0);
   // Near touch line 1 (mean y >= 700) heading along it: steer off (right).
-  const Command off = return_behaviour(Pose{0, 720, 0}, false, 0);
+  const Command off = return_behaviour(FieldPose{0, 720, 0}, false, 0);
   EXPECT_LT(off.dtheta_deg, 0);
-  EXPECT_GT(return_behaviour(Pose{0, -720, 0}, false, 0).dtheta_deg, 0);
+  EXPECT_GT(return_behaviour(FieldPose{0, -720, 0}, false, 0).dtheta_deg, 0);
 }
 
 TEST(SimReturn, TheStopRuleAndWhenReadingsStart) {

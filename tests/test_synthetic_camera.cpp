@@ -35,7 +35,7 @@ ref::Transform actual_transform(const Truth& truth) {
 // The image of a floor line n . p = rho (field frame) as a x + b y = c in
 // pixels, through the two farthest-apart points of it in front of the lens
 // (among points 100 mm apart), projected with the reference geometry.
-void image_line(const ref::Transform& t, const Pose& pose, double nx, double ny, double rho, double* a, double* b,
+void image_line(const ref::Transform& t, const FieldPose& pose, double nx, double ny, double rho, double* a, double* b,
                 double* c) {
   const double off = nx * pose.x_mm + ny * pose.y_mm - rho;
   const double fx = pose.x_mm - off * nx, fy = pose.y_mm - off * ny;  // foot of the perpendicular
@@ -91,7 +91,7 @@ double strip_area(int col, int row, const double (&lines)[2][3]) {
 }
 
 // Every sample of the pixel (corners and a 5 x 5 grid) sees the field's floor.
-bool floor_pixel(const World& world, const ref::Transform& t, const Pose& pose, int col, int row) {
+bool floor_pixel(const World& world, const ref::Transform& t, const FieldPose& pose, int col, int row) {
   const double th = pose.theta_deg * M_PI / 180;
   double lx = 0, ly = 0;
   robot_to_field(pose, t.t[0][3], t.t[1][3], &lx, &ly);
@@ -253,10 +253,10 @@ TEST(SyntheticCamera, VisiblePxCountsOnlyWhatTheLensSees) {
   Truth free_view, blocked, beyond;
   std::string error;
   ASSERT_TRUE(render(req, &f, &free_view, &error)) << error;
-  const OtherRobot robot{Pose{-850, -20, 90}, Team::red};
+  const OtherRobot robot{FieldPose{-850, -20, 90}, Team::red};
   req.scene.robots = {robot};
   ASSERT_TRUE(render(req, &f, &blocked, &error)) << error;
-  req.scene.robots = {OtherRobot{Pose{-1150, -20, 90}, Team::blue}};
+  req.scene.robots = {OtherRobot{FieldPose{-1150, -20, 90}, Team::blue}};
   ASSERT_TRUE(render(req, &f, &beyond, &error)) << error;
 
   const ref::Transform t = actual_transform(blocked);

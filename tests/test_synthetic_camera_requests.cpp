@@ -13,6 +13,7 @@
 #include "sim/colors.hpp"
 #include "sim/corpus.hpp"
 #include "sim/render.hpp"
+#include "sim/side_file.hpp"
 #include "synthetic_camera_fixtures.hpp"
 
 namespace turf {
@@ -32,7 +33,7 @@ TEST(SyntheticCamera, SameSeedSameBytes) {
     ASSERT_TRUE(render(b[i].request, &fb, &tb, &error));
     EXPECT_EQ(a[i].name, b[i].name);
     EXPECT_EQ(std::memcmp(&fa, &fb, sizeof fa), 0) << a[i].name;
-    EXPECT_EQ(sidecar_json(a[i].request, ta).dump(), sidecar_json(b[i].request, tb).dump()) << a[i].name;
+    EXPECT_EQ(host::dump_json(sidecar_json(a[i].request, ta)), host::dump_json(sidecar_json(b[i].request, tb))) << a[i].name;
   }
   // Another seed, other noise.
   RenderRequest r = a[0].request;
@@ -134,7 +135,7 @@ TEST(SyntheticCamera, KnobsDoWhatTheySay) {
 // in the C-image as carpet above the wall.
 TEST(SyntheticCamera, GreenPersonBehindTheWall) {
   RenderRequest req;
-  req.pose = Pose{-300, 300, 90};  // facing touch line 1, the person behind it
+  req.pose = FieldPose{-300, 300, 90};  // facing touch line 1, the person behind it
   req.reading = CameraState{0, 0, 0, {{80, 80, 113}}};
   req.settings = RenderSettings::clean();
   req.scene.clutter = 0;

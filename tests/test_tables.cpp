@@ -4,14 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
-#include "reference/numerics_accuracy.hpp"
+#include "eval/numerics_accuracy.hpp"
 #include "turf/tables.hpp"
 
 namespace turf {
 namespace {
 
 TEST(HoughTable, EveryEntryIsTheRoundedLibmValue) {
-  const ref::Accuracy a = ref::hough_table_accuracy();
+  const eval::Accuracy a = eval::hough_table_accuracy();
   std::printf("  kHoughTrig: %llu of %llu angles differ from round(16384 cos/sin(2m deg))\n",
               static_cast<unsigned long long>(a.mismatches), static_cast<unsigned long long>(a.points));
   EXPECT_EQ(a.points, 90u);

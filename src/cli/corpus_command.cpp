@@ -1,89 +1,95 @@
-// turf corpus --seed S -o DIR [--clean] [--only SCENARIO] [--png]
-// Renders the deterministic scenario corpus (src/sim/corpus.hpp) into DIR:
-// NAME.pam and NAME.json per frame, and DIR/index.json listing them. The
-// same seed gives the same bytes.
-#include <sys/stat.h>
-
+// turf corpus --seed S -o DIR [--clean] [--only SCENARIO] [--png] [--jobs N]:
+// renders the deterministic scenario corpus (src/sim/corpus.hpp) into DIR:
+// NAME.pam and NAME.json per frame, and DIR/index.json listing them. The same
+// seed gives the same bytes, whatever the number of jobs.
 #include <chrono>
 #include <cstdio>
-#include <cstring>
-#include <string>
 
-#include "cli/args.hpp"
-#include "cli/commands.hpp"
-#include "cli/png_writer.hpp"
+#include "cli/command.hpp"
+#include "eval/parallel.hpp"
+#include "host/files.hpp"
+#include "host/frame_files.hpp"
+#include "host/png.hpp"
 #include "sim/corpus.hpp"
-#include "sim/frame_files.hpp"
+#include "sim/side_file.hpp"
 
 namespace turf {
 namespace cli {
 
-int corpus_command(int argc, char** argv) {
-  double seed = -1;
+namespace {
+
+struct CorpusOptions {
+  std::uint64_t seed = 0;
   std::string dir, only;
   bool clean = false, png = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--seed" && i + 1 < argc && parse_number(argv[i + 1], &seed)) {
-      ++i;
-    } else if (a == "-o" && i + 1 < argc) {
-      dir = argv[++i];
-    } else if (a == "--only" && i + 1 < argc) {
-      only = argv[++i];
-    } else if (a == "--clean") {
-      clean = true;
-    } else if (a == "--png") {
-      png = true;
-    } else {
-      std::fprintf(stderr, "usage: turf corpus --seed S -o DIR [--clean] [--only SCENARIO] [--png]\n");
-      return 2;
-    }
+  int jobs = eval::available_cores();
+};
+
+// One frame's files; "" or what went wrong.
+std::string render_frame(const sim::CorpusFrame& f, const CorpusOptions& o) {
+  Frame frame{};
+  sim::Truth truth;
+  std::string why;
+  const std::string path = o.dir + "/" + f.name + ".pam";
+  if (!sim::render(f.request, &frame, &truth, &why)) return why;
+  Json side = sim::sidecar_json(f.request, truth);
+  side["scenario"] = f.scenario;
+  side["params"] = f.params;
+  if (!host::write_frame(path, frame, &why) || !host::write_sidecar(host::sidecar_path(path), side, &why) ||
+      (o.png && !host::write_frame_png(o.dir + "/" + f.name + ".png", frame, 4, &why))) {
+    return why;
   }
-  if (dir.empty() || seed < 0 || seed > 4294967295.0 || seed != static_cast<double>(static_cast<long long>(seed))) {
-    std::fprintf(stderr, "usage: turf corpus --seed S -o DIR (S a whole number from 0 to 2^32 - 1)\n");
-    return 2;
+  return "";
+}
+
+int run(const CorpusOptions& o) {
+  std::string why;
+  if (!host::make_dir(o.dir, &why)) {
+    std::fprintf(stderr, "turf corpus: %s\n", why.c_str());
+    return 1;
   }
-  mkdir(dir.c_str(), 0777);
   const auto start = std::chrono::steady_clock::now();
-  const sim::RenderSettings settings = clean ? sim::RenderSettings::clean() : sim::RenderSettings::thesis_conditions();
-  sim::Json index = sim::Json::object();
-  index.set("seed", sim::Json::number(seed));
-  index.set("settings", settings.to_json());
-  sim::Json list = sim::Json::array();
-  int rendered = 0;
-  for (const sim::CorpusFrame& f : sim::corpus_frames(static_cast<std::uint64_t>(seed), settings)) {
-    if (!only.empty() && f.scenario != only) continue;
-    Frame frame{};
-    sim::Truth truth;
-    std::string why;
-    const std::string path = dir + "/" + f.name + ".pam";
-    sim::Json side;
-    if (sim::render(f.request, &frame, &truth, &why)) {
-      side = sim::sidecar_json(f.request, truth);
-      side.set("scenario", sim::Json::string(f.scenario));
-      side.set("params", f.params);
-    }
-    if (!why.empty() || !sim::write_frame(path, frame, &why) || !sim::write_sidecar(sim::sidecar_path(path), side, &why) ||
-        (png && !write_frame_png(dir + "/" + f.name + ".png", frame, 4, &why))) {
-      std::fprintf(stderr, "turf corpus: %s: %s\n", f.name.c_str(), why.c_str());
+  const sim::RenderSettings settings = o.clean ? sim::RenderSettings::clean() : sim::RenderSettings::thesis_conditions();
+  std::vector<sim::CorpusFrame> frames;
+  for (sim::CorpusFrame& f : sim::corpus_frames(o.seed, settings)) {
+    if (o.only.empty() || f.scenario == o.only) frames.push_back(std::move(f));
+  }
+  std::vector<std::string> errors(frames.size());
+  const int n = static_cast<int>(frames.size());
+  eval::run_parallel(n, o.jobs, [&](int i) { errors[static_cast<std::size_t>(i)] = render_frame(frames[static_cast<std::size_t>(i)], o); });
+  Json list = Json::array();
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    if (!errors[i].empty()) {
+      std::fprintf(stderr, "turf corpus: %s: %s\n", frames[i].name.c_str(), errors[i].c_str());
       return 1;
     }
-    list.push(sim::Json::object()
-                  .set("name", sim::Json::string(f.name))
-                  .set("scenario", sim::Json::string(f.scenario))
-                  .set("params", f.params));
-    ++rendered;
+    list.push_back(Json{{"name", frames[i].name}, {"scenario", frames[i].scenario}, {"params", frames[i].params}});
   }
-  index.set("frames", std::move(list));
-  std::string why;
-  if (!sim::write_sidecar(dir + "/index.json", index, &why)) {
+  const Json index = {{"seed", o.seed}, {"settings", sim::settings_json(settings)}, {"frames", std::move(list)}};
+  if (!host::write_sidecar(o.dir + "/index.json", index, &why)) {
     std::fprintf(stderr, "turf corpus: %s\n", why.c_str());
     return 1;
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "turf corpus: %d frames in %.1f s (%.1f ms per frame) -> %s\n", rendered, seconds,
-               1000.0 * seconds / (rendered ? rendered : 1), dir.c_str());
+  std::fprintf(stderr, "turf corpus: %d frames in %.1f s (%.1f ms per frame, %d jobs) -> %s\n", n, seconds,
+               1000.0 * seconds / (n ? n : 1), o.jobs, o.dir.c_str());
   return 0;
+}
+
+}  // namespace
+
+void add_corpus_command(CLI::App* app, int* exit_status) {
+  auto o = std::make_shared<CorpusOptions>();
+  app->description(wrap(
+      "turf corpus: the deterministic scenario corpus (docs/synthetic_camera.md): NAME.pam and NAME.json per "
+      "frame and DIR/index.json listing them; the same seed gives the same bytes."));
+  app->add_option("--seed", o->seed, "the corpus's seed")->type_name("S")->required()->check(CLI::Range(0.0, 4294967295.0));
+  app->add_option("-o", o->dir, "the directory (made when missing)")->type_name("DIR")->required();
+  app->add_flag("--clean", o->clean, "no noise, no CDT errors, exact legs and angles");
+  app->add_option("--only", o->only, "only this scenario's frames")->type_name("SCENARIO");
+  app->add_flag("--png", o->png, "a picture of every frame");
+  app->add_option("--jobs", o->jobs, "frames rendered at once (default: one a core)")->type_name("N")->check(CLI::Range(1, 256));
+  app->callback([o, exit_status] { *exit_status = run(*o); });
 }
 
 }  // namespace cli

@@ -1,42 +1,27 @@
-// turf: the command-line tool. `turf help` lists the subcommands.
+// turf: the command-line tool. `turf help` lists the subcommands, `turf
+// COMMAND --help` describes one.
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
-#include "cli/commands.hpp"
+#include "cli/command.hpp"
 
 namespace {
 
-struct Command {
-  const char* name;
-  int (*run)(int argc, char** argv);
-  const char* summary;
-};
-
-const Command kCommands[] = {
-    {"numerics", turf::cli::numerics_command,
-     "accuracy of the integer numerics against libm [--markdown] [--cycles TSV]"},
-    {"ground", turf::cli::ground_command,
-     "image point -> field point and image tilt: --tilt --pan --roll (--legs | --posture) X Y"},
-    {"error-analysis", turf::cli::error_analysis_command,
-     "thesis sec. 5.2 (Fig. 5.1-5.3) as CSV: --out-dir DIR, or --ten-percent"},
-    {"render", turf::cli::render_command, "one synthetic frame with its truth: --pose --tilt ... -o NAME.pam"},
-    {"corpus", turf::cli::corpus_command, "the deterministic scenario corpus: --seed S -o DIR"},
-    {"lines", turf::cli::lines_command, "walls and lines of a frame and their (lambda, zeta): FRAME.pam (--help)"},
-    {"robots", turf::cli::robots_command, "other robots of a frame and where they stand: FRAME.pam (--help)"},
-    {"lines-experiment", turf::cli::lines_experiment_command,
-     "the thesis's wall/line experiments on a corpus: exp1|exp2|table51 --corpus DIR (--help)"},
-    {"robots-experiment", turf::cli::robots_experiment_command,
-     "the thesis's robot-distance experiment on a corpus: --corpus DIR [--foot pixel|edge] (--help)"},
-    {"localize", turf::cli::localize_command,
-     "Sensor Resetting Localization over a log of steps, a JSON line each: LOG.jsonl [--seed S] (--help)"},
-    {"simulate", turf::cli::simulate_command,
-     "the thesis's task experiments in closed loop: return|avoid-lines|avoid-robots [--observe model|frames] (--help)"},
-};
+using turf::cli::kCommandCount;
+using turf::cli::kCommands;
 
 int usage(std::FILE* out) {
-  std::fprintf(out, "usage: turf COMMAND [ARGS]\n\ncommands:\n");
-  for (const Command& c : kCommands) std::fprintf(out, "  %-10s %s\n", c.name, c.summary);
+  std::fprintf(out, "usage: turf COMMAND [ARGS]   (turf COMMAND --help)\n\ncommands:\n");
+  for (std::size_t i = 0; i < kCommandCount; ++i) std::fprintf(out, "  %-18s %s\n", kCommands[i].name, kCommands[i].summary);
   return out == stdout ? 0 : 2;
+}
+
+bool known(const char* name) {
+  for (std::size_t i = 0; i < kCommandCount; ++i) {
+    if (std::strcmp(name, kCommands[i].name) == 0) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -44,9 +29,27 @@ int usage(std::FILE* out) {
 int main(int argc, char** argv) {
   if (argc < 2) return usage(stderr);
   if (std::strcmp(argv[1], "help") == 0 || std::strcmp(argv[1], "--help") == 0) return usage(stdout);
-  for (const Command& c : kCommands) {
-    if (std::strcmp(argv[1], c.name) == 0) return c.run(argc - 1, argv + 1);
+  if (!known(argv[1])) {
+    std::fprintf(stderr, "turf: unknown command '%s'\n", argv[1]);
+    return usage(stderr);
   }
-  std::fprintf(stderr, "turf: unknown command '%s'\n", argv[1]);
-  return usage(stderr);
+  CLI::App app("turf", "turf");
+  app.formatter(std::make_shared<turf::cli::UsageFormatter>());
+  app.require_subcommand(1);
+  int exit_status = 0;
+  for (std::size_t i = 0; i < kCommandCount; ++i) {
+    kCommands[i].add(app.add_subcommand(kCommands[i].name, kCommands[i].summary), &exit_status);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::fputs(app.help().c_str(), stdout);
+    return 0;
+  } catch (const CLI::ParseError& e) {
+    const CLI::App* command = &app;  // the deepest command given, for its usage line
+    while (!command->get_subcommands().empty()) command = command->get_subcommands().front();
+    return turf::cli::fail(turf::Status::invalid_argument,
+                           std::string(e.what()) + "; " + turf::cli::usage_line(*command), true);
+  }
+  return exit_status;
 }

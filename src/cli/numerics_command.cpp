@@ -1,25 +1,28 @@
-// turf numerics [--markdown] [--cycles TSV]
-// The accuracy table of the integer numerics against libm (the figures of
-// docs/numerics.md). With --cycles, adds the VR4300 cycles per call from a
-// `toolchain/cycles --format tsv` report (make numerics-table does both).
+// turf numerics [--markdown] [--cycles TSV]: the accuracy table of the integer
+// numerics against libm (the figures of docs/numerics.md). With --cycles, adds
+// the VR4300 cycles per call from a `toolchain/cycles --format tsv` report
+// (make numerics-table does both).
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <string>
 
-#include "cli/commands.hpp"
-#include "reference/numerics_accuracy.hpp"
+#include "cli/command.hpp"
+#include "eval/numerics_accuracy.hpp"
 
 namespace turf {
 namespace cli {
 
 namespace {
 
+struct NumericsOptions {
+  bool markdown = false;
+  std::string cycles;
+};
+
 // function name -> "median [min-max]" cycles per call, from the TSV rows
 // "function calls insns_median insns_min insns_max cycles_median cycles_min cycles_max".
-bool read_cycles(const char* path, std::map<std::string, std::string>* out) {
+bool read_cycles(const std::string& path, std::map<std::string, std::string>* out) {
   std::ifstream in(path);
   if (!in) return false;
   std::string line;
@@ -43,31 +46,17 @@ std::string bound_text(double v) {
   return buf;
 }
 
-}  // namespace
-
-int numerics_command(int argc, char** argv) {
-  bool markdown = false;
-  const char* cycles_path = nullptr;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--markdown") == 0) {
-      markdown = true;
-    } else if (std::strcmp(argv[i], "--cycles") == 0 && i + 1 < argc) {
-      cycles_path = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: turf numerics [--markdown] [--cycles TSV]\n");
-      return 2;
-    }
-  }
+int run(const NumericsOptions& o) {
   std::map<std::string, std::string> cycles;
-  if (cycles_path != nullptr && !read_cycles(cycles_path, &cycles)) {
-    std::fprintf(stderr, "turf numerics: cannot read %s\n", cycles_path);
+  if (!o.cycles.empty() && !read_cycles(o.cycles, &cycles)) {
+    std::fprintf(stderr, "turf numerics: cannot read %s\n", o.cycles.c_str());
     return 1;
   }
-  const char* row = markdown ? "| %s | %s | %s | %s | %s | %s | %s |\n" : "%-17s %-10s %9s %10s %9s %-30s %s\n";
+  const char* row = o.markdown ? "| %s | %s | %s | %s | %s | %s | %s |\n" : "%-17s %-10s %9s %10s %9s %-30s %s\n";
   std::printf(row, "function", "unit", "points", "worst", "required", "VR4300 cycles median [min-max]", "worst at");
-  if (markdown) std::printf("|---|---|---:|---:|---:|---:|---|\n");
+  if (o.markdown) std::printf("|---|---|---:|---:|---:|---:|---|\n");
   int failures = 0;
-  for (const ref::Accuracy& a : ref::numerics_accuracy()) {
+  for (const eval::Accuracy& a : eval::numerics_accuracy()) {
     const bool ok = a.worst <= a.promised && a.mismatches == 0;
     failures += ok ? 0 : 1;
     const auto c = cycles.find(a.function);
@@ -78,6 +67,17 @@ int numerics_command(int argc, char** argv) {
   }
   if (failures) std::fprintf(stderr, "turf numerics: %d function(s) outside their documented bound\n", failures);
   return failures ? 1 : 0;
+}
+
+}  // namespace
+
+void add_numerics_command(CLI::App* app, int* exit_status) {
+  auto o = std::make_shared<NumericsOptions>();
+  app->description(wrap("turf numerics: the accuracy of the core's integer numerics against libm (docs/numerics.md)."));
+  app->add_flag("--markdown", o->markdown, "the table as markdown");
+  app->add_option("--cycles", o->cycles, "add the cycles per call of a `toolchain/cycles --format tsv` report")
+      ->type_name("TSV");
+  app->callback([o, exit_status] { *exit_status = run(*o); });
 }
 
 }  // namespace cli

@@ -152,7 +152,7 @@ SearchD search_foot(const Frame& frame, const Planes& planes, double centre_x, d
   return s;
 }
 
-ObservationD observe_foot(const SearchD& search, FootRule rule, const Transform& transform,
+FootObservationD observe_foot(const SearchD& search, FootRule rule, const Transform& transform,
                           const CameraConstants& camera, CameraKind kind) {
   // The first dark-green pixel's centre, or (FootRule::edge) the point half
   // a step before the carpet's first sample in the unfiltered C-image, where
@@ -164,7 +164,7 @@ ObservationD observe_foot(const SearchD& search, FootRule rule, const Transform&
     x = grid(search.start_x[i] + (search.carpet_distance - 0.5) * search.step_x);
     y = grid(search.start_y[i] + (search.carpet_distance - 0.5) * search.step_y);
   }
-  ObservationD o{Status::ok, 0, 0, 0};
+  FootObservationD o{Status::ok, 0, 0, 0};
   o.status = ground_point(transform, camera, kind, x, y, &o.x_mm, &o.y_mm);
   if (o.status == Status::ok) o.distance_mm = std::hypot(o.x_mm, o.y_mm);
   return o;

@@ -43,11 +43,11 @@ struct SearchD {
 SearchD search_foot(const Frame& frame, const Planes& planes, double centre_x, double centre_y, double phi_deg);
 
 // The foot on the field (mm, Sigma_robot) and its distance.
-struct ObservationD {
+struct FootObservationD {
   Status status;
   double x_mm, y_mm, distance_mm;
 };
-ObservationD observe_foot(const SearchD& search, FootRule rule, const Transform& transform,
+FootObservationD observe_foot(const SearchD& search, FootRule rule, const Transform& transform,
                           const CameraConstants& camera, CameraKind kind);
 
 }  // namespace ref

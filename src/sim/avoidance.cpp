@@ -34,7 +34,7 @@ constexpr double kLineMemorySeconds = 2.0;
 // doing: a decision is walked one step late (return_task.cpp), a turn away
 // from a line takes several steps.
 struct Agent {
-  Pose truth;
+  FieldPose truth;
   Gait gait;
   Random rng;
   Command pending = kStand;
@@ -52,14 +52,14 @@ struct Agent {
   double waited = 0;  // seconds a turn has waited for the other robot
 };
 
-Agent make_agent(const Pose& start, const GaitModel& model, std::uint64_t seed) {
+Agent make_agent(const FieldPose& start, const GaitModel& model, std::uint64_t seed) {
   Agent a{start, Gait{}, Random{seed}};
   a.gait = draw_gait(model, &a.rng);
   return a;
 }
 
-Pose random_start(Random* rng) {
-  return Pose{rng->range(kHalfX0, kHalfX1), rng->range(-kHalfY, kHalfY), rng->range(-180.0, 180.0)};
+FieldPose random_start(Random* rng) {
+  return FieldPose{rng->range(kHalfX0, kHalfX1), rng->range(-kHalfY, kHalfY), rng->range(-180.0, 180.0)};
 }
 
 double lambda_of(const Agent& a) { return std::hypot(a.foot_x, a.foot_y); }
@@ -121,7 +121,7 @@ Command walking_decision(Agent* a) {
 // Whether the robot at `p` walks into a wall: its head or front legs (the
 // front of its footprint, y >= 0 of its own frame) beyond the field. (A
 // turn on the spot swings the rear over the sloped wall: that is no fall.)
-bool front_meets_wall(const Pose& p) {
+bool front_meets_wall(const FieldPose& p) {
   for (int k = 0; k < kFootprintOutlinePoints; ++k) {
     double x = 0, y = 0, xr = 0, yr = 0;
     footprint_outline_point(p, k, &x, &y);
@@ -135,8 +135,8 @@ bool front_meets_wall(const Pose& p) {
 // another robot's footprint (then it stays: the legs push in vain); then the
 // memory carried by the command.
 enum class Moved { freely, wall, robot };
-Moved move_agent(Agent* a, const GaitModel& model, const Pose* other) {
-  const Pose moved = walk(a->truth, a->pending, model, a->gait, &a->rng);
+Moved move_agent(Agent* a, const GaitModel& model, const FieldPose* other) {
+  const FieldPose moved = walk(a->truth, a->pending, model, a->gait, &a->rng);
   carry_line(a->pending, a);
   if (a->remembers_robot) {
     carry_point(a->pending, &a->robot_x, &a->robot_y);
@@ -156,7 +156,7 @@ Command line_decision(const Percept& seen, double within_mm, Agent* a, bool* sto
   return *stopped ? kStand : walking_decision(a);
 }
 
-double footprint_gap(const Pose& a, const Pose& b) {
+double footprint_gap(const FieldPose& a, const FieldPose& b) {
   if (footprints_overlap(a, b)) return 0;
   double gap = 1e300;
   for (int k = 0; k < kFootprintOutlinePoints; ++k) {
@@ -175,7 +175,7 @@ struct Encounter {
 };
 
 // Feet beyond feature j's far edge, seen from `side`.
-int feet_out(const Pose& p, int j, double side) {
+int feet_out(const FieldPose& p, int j, double side) {
   int n = 0;
   for (const auto& f : kRobotFeet) {
     double x = 0, y = 0;

@@ -10,6 +10,8 @@
 namespace turf {
 namespace sim {
 
+using host::Json;
+
 namespace {
 
 CameraState posture(const char* name, double tilt, double pan, double roll) {
@@ -23,7 +25,7 @@ struct Builder {
   RenderSettings settings;
   std::vector<CorpusFrame> frames;
 
-  void add(const std::string& name, const std::string& scenario, Json params, const Pose& pose,
+  void add(const std::string& name, const std::string& scenario, Json params, const FieldPose& pose,
            const CameraState& reading, SceneSpec scene) {
     RenderRequest r;
     r.pose = pose;
@@ -37,8 +39,13 @@ struct Builder {
   }
 };
 
-Json angles(double tilt, double pan) {
-  return Json::object().set("tilt_deg", Json::number(tilt)).set("pan_deg", Json::number(pan));
+Json angles(int tilt, int pan) {
+  return Json{{"tilt_deg", tilt}, {"pan_deg", pan}};
+}
+
+Json with(Json object, const char* key, int value) {
+  object[key] = value;
+  return object;
 }
 
 }  // namespace
@@ -50,7 +57,7 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
   // zeta = -30 deg (ahead and to the right), tilt and pan in 5 deg steps.
   for (int tilt = -35; tilt <= 15; tilt += 5) {
     for (int pan = -60; pan <= 60; pan += 5) {
-      b.add(format("line400_t%+03d_p%+03d", tilt, pan), "line400", angles(tilt, pan), Pose{-550, 0, -150},
+      b.add(format("line400_t%+03d_p%+03d", tilt, pan), "line400", angles(tilt, pan), FieldPose{-550, 0, -150},
             posture("forward2", tilt, pan, 0), SceneSpec{});
     }
   }
@@ -62,7 +69,7 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
         SceneSpec scene;
         scene.painted_lines = false;
         b.add(format("touch_d%04d_t%+03d_p%+03d", d, tilt, pan), "touch",
-              angles(tilt, pan).set("distance_mm", Json::number(d)), Pose{-400, 900.0 - d, 90},
+              with(angles(tilt, pan), "distance_mm", d), FieldPose{-400, 900.0 - d, 90},
               posture("forward2", tilt, pan, 0), scene);
       }
     }
@@ -79,14 +86,14 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
           // Robot frame: x in [-55, 55], y in [-160, 90]; facing +y, its x
           // runs along the field's x and its y along the field's y.
           const double x = -950.0 + d + 55.0;
-          scene.robots.push_back(OtherRobot{Pose{x, 25.0 + 160.0, 90}, Team::red});
-          scene.robots.push_back(OtherRobot{Pose{x, -25.0 - 90.0, 90}, Team::blue});
+          scene.robots.push_back(OtherRobot{FieldPose{x, 25.0 + 160.0, 90}, Team::red});
+          scene.robots.push_back(OtherRobot{FieldPose{x, -25.0 - 90.0, 90}, Team::blue});
         }
         Json params = angles(tilt, pan);
-        params.set("d_mm", d >= 0 ? Json::number(d) : Json());
+        params["d_mm"] = d >= 0 ? Json(d) : Json();
         b.add(d >= 0 ? format("table51_d%03d_p%+03d_t%+03d", d, pan, tilt)
                      : format("table51_none_p%+03d_t%+03d", pan, tilt),
-              "table51", std::move(params), Pose{-550, 0, 180}, posture("forward2", tilt, pan, 0), scene);
+              "table51", std::move(params), FieldPose{-550, 0, 180}, posture("forward2", tilt, pan, 0), scene);
       }
     }
   }
@@ -96,9 +103,9 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
     for (int tilt = -35; tilt <= 15; tilt += 10) {
       for (int pan = -30; pan <= 30; pan += 10) {
         SceneSpec scene;
-        scene.robots.push_back(OtherRobot{Pose{-800.0 + d + 12.5, 0, 180}, d % 200 ? Team::red : Team::blue});
+        scene.robots.push_back(OtherRobot{FieldPose{-800.0 + d + 12.5, 0, 180}, d % 200 ? Team::red : Team::blue});
         b.add(format("robot_d%04d_t%+03d_p%+03d", d, tilt, pan), "robot_ahead",
-              angles(tilt, pan).set("distance_mm", Json::number(d)), Pose{-800, 0, 0},
+              with(angles(tilt, pan), "distance_mm", d), FieldPose{-800, 0, 0},
               posture("forward2", tilt, pan, 0), scene);
       }
     }
@@ -112,7 +119,7 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
     } while (std::fabs(*x) + std::fabs(*y) > 2000 - margin * std::sqrt(2.0));
   };
   for (int i = 0; i < 1000; ++i) {
-    Pose pose{};
+    FieldPose pose{};
     on_field(200, &pose.x_mm, &pose.y_mm);
     pose.theta_deg = rng.range(-180, 180);
     SceneSpec scene;
@@ -133,7 +140,7 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
     const char* names[kThesisPostureCount] = {"forward1", "forward2", "backward1", "backward2", "turn1"};
     const char* p = names[static_cast<int>(rng.uniform() * kThesisPostureCount) % kThesisPostureCount];
     const double tilt = rng.range(-60, 15), pan = rng.range(-90, 90), roll = rng.range(-10, 10);
-    Json params = Json::object().set("robots", Json::number(robots)).set("posture", Json::string(p));
+    Json params = Json{{"robots", robots}, {"posture", p}};
     b.add(format("random_%04d", i), "random", std::move(params), pose, posture(p, tilt, pan, roll), scene);
   }
   return b.frames;

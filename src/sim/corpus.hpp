@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/json.hpp"
+#include "host/json.hpp"
 #include "sim/render.hpp"
 
 namespace turf {
@@ -17,7 +17,7 @@ namespace sim {
 struct CorpusFrame {
   std::string name;      // file stem, unique
   std::string scenario;  // line400, touch, table51, robot_ahead, random
-  Json params;           // the scenario's own parameters
+  host::Json params;     // the scenario's own parameters
   RenderRequest request;
 };
 

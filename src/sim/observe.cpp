@@ -11,6 +11,8 @@
 namespace turf {
 namespace sim {
 
+const EnumName<ObserveMode> kObserveModeNames[2] = {{ObserveMode::model, "model"}, {ObserveMode::frames, "frames"}};
+
 namespace {
 
 
@@ -28,7 +30,7 @@ SeenLine seen_line(LineKind kind, double lambda_mm, double zeta_deg, int feature
 
 }  // namespace
 
-void model_lines(const Pose& truth, const CameraState& camera, const Looking& looking, Random* rng,
+void model_lines(const FieldPose& truth, const CameraState& camera, const Looking& looking, Random* rng,
                  std::vector<SeenLine>* out) {
   View view{};
   if (!looking.lines || !make_view(camera, CameraKind::pinhole, &view)) return;
@@ -61,7 +63,7 @@ void model_lines(const Pose& truth, const CameraState& camera, const Looking& lo
   out->insert(out->end(), seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(keep));
 }
 
-void model_landmarks(const Pose& truth, const CameraState& camera, const FilterParams& params, Random* rng,
+void model_landmarks(const FieldPose& truth, const CameraState& camera, const FilterParams& params, Random* rng,
                      std::vector<LandmarkReading>* out) {
   View view{};
   if (!make_view(camera, CameraKind::pinhole, &view)) return;
@@ -80,7 +82,7 @@ void model_landmarks(const Pose& truth, const CameraState& camera, const FilterP
   }
 }
 
-void model_robots(const Pose& truth, const CameraState& camera, const std::vector<OtherRobot>& others, Random* rng,
+void model_robots(const FieldPose& truth, const CameraState& camera, const std::vector<OtherRobot>& others, Random* rng,
                   std::vector<SeenRobot>* out) {
   View view{};
   if (!make_view(camera, CameraKind::pinhole, &view)) return;
@@ -121,7 +123,7 @@ Observer::~Observer() = default;
 
 const Frame* Observer::last_frame() const { return core_->have_frame ? &core_->frame : nullptr; }
 
-bool Observer::look(const Pose& truth, const CameraState& reading, const std::vector<OtherRobot>& others,
+bool Observer::look(const FieldPose& truth, const CameraState& reading, const std::vector<OtherRobot>& others,
                     const Looking& looking, Random* rng, Percept* out) {
   *out = Percept{};
   View check{};

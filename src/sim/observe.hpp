@@ -16,12 +16,18 @@
 #include "sim/world.hpp"
 #include "turf/lines.hpp"
 #include "turf/localization.hpp"
+#include "turf/names.hpp"
 #include "turf/robots.hpp"
 
 namespace turf {
 namespace sim {
 
+// model: the thesis's simulator's readings from the true pose with the noise
+// of eq. 4.3.12-4.3.13; frames: a frame rendered at the true pose, through
+// the core's wall/line and robot steps.
 enum class ObserveMode : std::uint8_t { model, frames };
+extern const EnumName<ObserveMode> kObserveModeNames[2];  // model, frames
+inline const char* observe_name(ObserveMode m) { return name_in(kObserveModeNames, m); }
 
 // A wall/line reading and, for the pictures, where it lies on the floor.
 struct SeenLine {
@@ -70,7 +76,7 @@ class Observer {
   // (the frame is rendered with the encoders' and legs' errors on top).
   // `others` are the other robots on the field; `rng` draws every noise and
   // every frame's seed. False when the camera state is impossible.
-  bool look(const Pose& truth, const CameraState& reading, const std::vector<OtherRobot>& others,
+  bool look(const FieldPose& truth, const CameraState& reading, const std::vector<OtherRobot>& others,
             const Looking& looking, Random* rng, Percept* out);
 
   ObserveMode mode() const { return mode_; }
@@ -85,11 +91,11 @@ class Observer {
 };
 
 // The modelled readings alone (used by `model`, and for the landmarks of `frames`).
-void model_lines(const Pose& truth, const CameraState& camera, const Looking& looking, Random* rng,
+void model_lines(const FieldPose& truth, const CameraState& camera, const Looking& looking, Random* rng,
                  std::vector<SeenLine>* out);
-void model_landmarks(const Pose& truth, const CameraState& camera, const FilterParams& params, Random* rng,
+void model_landmarks(const FieldPose& truth, const CameraState& camera, const FilterParams& params, Random* rng,
                      std::vector<LandmarkReading>* out);
-void model_robots(const Pose& truth, const CameraState& camera, const std::vector<OtherRobot>& others, Random* rng,
+void model_robots(const FieldPose& truth, const CameraState& camera, const std::vector<OtherRobot>& others, Random* rng,
                   std::vector<SeenRobot>* out);
 
 }  // namespace sim

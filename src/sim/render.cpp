@@ -27,7 +27,7 @@ Random stream(std::uint64_t seed, std::uint64_t purpose) {
 // The observing camera in the field: rays per image point, and back.
 struct Rig {
   ref::Transform t;  // rTc
-  Pose pose;
+  FieldPose pose;
   CameraKind kind;
   Vec3 lens;  // in the field
 
@@ -60,7 +60,7 @@ struct Rig {
   }
 };
 
-Rig make_rig(const ref::Transform& transform, const Pose& pose, CameraKind kind) {
+Rig make_rig(const ref::Transform& transform, const FieldPose& pose, CameraKind kind) {
   double lx = 0, ly = 0;
   robot_to_field(pose, transform.t[0][3], transform.t[1][3], &lx, &ly);
   return Rig{transform, pose, kind, Vec3{lx, ly, transform.t[2][3]}};
@@ -182,7 +182,7 @@ double visible_length(const World& world, const Rig& rig, const std::array<doubl
   return length * seen / pieces;
 }
 
-TruthEdge make_edge(const World& world, const Rig& rig, const Pose& pose, const std::string& which, double nx,
+TruthEdge make_edge(const World& world, const Rig& rig, const FieldPose& pose, const std::string& which, double nx,
                     double ny, double rho) {
   TruthEdge e{which, 0, 0, false, {{0, 0, 0, 0}}, 0};
   // (lambda, zeta) of the robot against this line (eq. 4.3.7-4.3.10): the foot
@@ -307,40 +307,7 @@ void compute_truth(const World& world, const Rig& rig, const RenderRequest& req,
   }
 }
 
-Json number_array(std::initializer_list<double> v) {
-  Json a = Json::array();
-  for (double x : v) a.push(Json::number(x));
-  return a;
-}
-
-Json pose_json(const Pose& p) {
-  return Json::object()
-      .set("x_mm", Json::number(p.x_mm))
-      .set("y_mm", Json::number(p.y_mm))
-      .set("theta_deg", Json::number(p.theta_deg));
-}
-
-Json camera_json(const CameraState& s) {
-  return Json::object()
-      .set("tilt_deg", Json::number(s.tilt_deg))
-      .set("pan_deg", Json::number(s.pan_deg))
-      .set("roll_deg", Json::number(s.roll_deg))
-      .set("legs_mm", number_array({s.legs_mm[0], s.legs_mm[1], s.legs_mm[2]}));
-}
-
 }  // namespace
-
-HeadAngles head_angles(const CameraState& s) {
-  const auto to_angle = [](double d) {
-    return angle_from_deg_q16(static_cast<std::int32_t>(std::floor(d * 65536.0 + 0.5)));
-  };
-  return HeadAngles{to_angle(s.tilt_deg), to_angle(s.pan_deg), to_angle(s.roll_deg)};
-}
-
-LegHeights leg_heights(const CameraState& s) {
-  const auto q4 = [](double mm) { return static_cast<mm_q4>(std::floor(mm * kMmOne + 0.5)); };
-  return LegHeights{q4(s.legs_mm[0]), q4(s.legs_mm[1]), q4(s.legs_mm[2])};
-}
 
 RenderSettings RenderSettings::clean() {
   RenderSettings s;
@@ -349,16 +316,6 @@ RenderSettings RenderSettings::clean() {
   s.leg_error_sd_mm = s.leg_error_max_mm = 0;
   s.head_noise_sd_deg = 0;
   return s;
-}
-
-Json RenderSettings::to_json() const {
-  return Json::object()
-      .set("y_noise", Json::number(y_noise))
-      .set("uv_noise", Json::number(uv_noise))
-      .set("cdt_error_rate", Json::number(cdt_error_rate))
-      .set("leg_error_sd_mm", Json::number(leg_error_sd_mm))
-      .set("leg_error_max_mm", Json::number(leg_error_max_mm))
-      .set("head_noise_sd_deg", Json::number(head_noise_sd_deg));
 }
 
 namespace {
@@ -393,7 +350,7 @@ bool line_coverage(const World& world, const Rig& rig, int col, int row, double*
 
 }  // namespace
 
-bool floor_line_coverage(const World& world, const ref::Transform& transform, const Pose& pose, CameraKind kind,
+bool floor_line_coverage(const World& world, const ref::Transform& transform, const FieldPose& pose, CameraKind kind,
                          int col, int row, double* coverage) {
   return line_coverage(world, make_rig(transform, pose, kind), col, row, coverage);
 }
@@ -471,59 +428,6 @@ bool render(const RenderRequest& req, Frame* frame, Truth* truth, std::string* e
   compute_truth(world, rig, req, truth);
   if (stats != nullptr) *stats = local;
   return true;
-}
-
-Json Truth::to_json() const {
-  Json lines_json = Json::array();
-  for (const TruthLine& l : lines) {
-    Json edges = Json::array();
-    for (const TruthEdge& e : l.edges) {
-      Json ej = Json::object()
-                    .set("which", Json::string(e.which))
-                    .set("lambda_mm", Json::number(e.lambda_mm))
-                    .set("zeta_deg", Json::number(e.zeta_deg));
-      ej.set("segment_px", e.in_image ? number_array({e.segment[0], e.segment[1], e.segment[2], e.segment[3]})
-                                      : Json());
-      ej.set("visible_px", Json::number(e.visible_px));
-      edges.push(std::move(ej));
-    }
-    lines_json.push(Json::object()
-                        .set("j", Json::number(l.j))
-                        .set("name", Json::string(l.name))
-                        .set("kind", Json::string(l.kind))
-                        .set("edges", std::move(edges)));
-  }
-  Json robots_json = Json::array();
-  for (const TruthRobot& r : robots) {
-    robots_json.push(
-        Json::object()
-            .set("pose", pose_json(r.pose))
-            .set("team", Json::string(r.team == Team::red ? "red" : "blue"))
-            .set("contact_field_mm", number_array({r.contact_field_mm[0], r.contact_field_mm[1]}))
-            .set("contact_robot_mm", number_array({r.contact_robot_mm[0], r.contact_robot_mm[1]}))
-            .set("contact_px", r.contact_in_image ? number_array({r.contact_pixel[0], r.contact_pixel[1]}) : Json()));
-  }
-  Json landmarks_json = Json::array();
-  for (const TruthLandmark& l : landmarks) {
-    landmarks_json.push(
-        Json::object().set("name", Json::string(l.name)).set("px", number_array({l.pixel[0], l.pixel[1]})));
-  }
-  return Json::object()
-      .set("pose", pose_json(pose))
-      .set("camera", camera_json(actual))
-      .set("lines", std::move(lines_json))
-      .set("robots", std::move(robots_json))
-      .set("landmarks", std::move(landmarks_json))
-      .set("ball_px", ball_in_image ? number_array({ball_pixel[0], ball_pixel[1]}) : Json());
-}
-
-Json sidecar_json(const RenderRequest& req, const Truth& truth) {
-  Json j = camera_json(req.reading);
-  j.set("camera", Json::string(req.settings.camera == CameraKind::pinhole ? "pinhole" : "thesis"));
-  j.set("seed", Json::number(static_cast<double>(req.seed)));
-  j.set("settings", req.settings.to_json());
-  j.set("truth", truth.to_json());
-  return j;
 }
 
 }  // namespace sim

@@ -11,21 +11,17 @@
 #include <vector>
 
 #include "reference/camera_geometry.hpp"
-#include "sim/json.hpp"
+#include "host/camera_state.hpp"
 #include "sim/world.hpp"
 #include "turf/frame.hpp"
 
 namespace turf {
 namespace sim {
 
-// The camera's state: head angles (deg) and leg heights (mm, or a posture).
-struct CameraState {
-  double tilt_deg = 0, pan_deg = 0, roll_deg = 0;
-  std::array<double, 3> legs_mm{{80, 75, 125}};
-};
-// A camera state in the core's formats (q16 degrees, 1/16 mm; rounded to nearest).
-HeadAngles head_angles(const CameraState& s);
-LegHeights leg_heights(const CameraState& s);
+// The camera's state: head angles (deg) and leg heights (mm).
+using host::CameraState;
+using host::head_angles;
+using host::leg_heights;
 
 // The camera's imperfections, each a named knob (docs/synthetic_camera.md).
 struct RenderSettings {
@@ -39,7 +35,6 @@ struct RenderSettings {
 
   static RenderSettings thesis_conditions() { return RenderSettings{}; }
   static RenderSettings clean();  // no noise, no CDT errors, exact legs and angles
-  Json to_json() const;
 };
 
 // One line edge (or a wall's foot) as it appears: its (lambda, zeta) in the
@@ -68,7 +63,7 @@ struct TruthLine {
 };
 
 struct TruthRobot {
-  Pose pose;
+  FieldPose pose;
   Team team;
   std::array<double, 2> contact_field_mm;  // nearest point of its footprint, field frame
   std::array<double, 2> contact_robot_mm;  // the same in the observer's robot frame
@@ -82,18 +77,17 @@ struct TruthLandmark {
 };
 
 struct Truth {
-  Pose pose;
+  FieldPose pose;
   CameraState actual;  // the head angles and legs the frame was rendered with
   std::vector<TruthLine> lines;
   std::vector<TruthRobot> robots;
   std::vector<TruthLandmark> landmarks;
   bool ball_in_image = false;
   std::array<double, 2> ball_pixel{{0, 0}};
-  Json to_json() const;
 };
 
 struct RenderRequest {
-  Pose pose;
+  FieldPose pose;
   CameraState reading;  // what the robot's encoders and posture table say
   SceneSpec scene;
   RenderSettings settings;
@@ -110,14 +104,10 @@ struct RenderStats {
 bool render(const RenderRequest& request, Frame* frame, Truth* truth, std::string* error,
             RenderStats* stats = nullptr);
 
-// The side file of a rendered frame: the camera state as read, the camera
-// model, the settings, and the truth.
-Json sidecar_json(const RenderRequest& request, const Truth& truth);
-
 // The coverage of painted line in the pixel (col, row) when all of it sees
 // the field's floor, exactly (the projective image of the pixel's footprint
 // clipped to the lines); false when a corner of the pixel misses the floor.
-bool floor_line_coverage(const World& world, const ref::Transform& transform, const Pose& pose, CameraKind kind,
+bool floor_line_coverage(const World& world, const ref::Transform& transform, const FieldPose& pose, CameraKind kind,
                          int col, int row, double* coverage);
 
 }  // namespace sim

@@ -21,33 +21,17 @@ Estimate estimate_of(const PoseEstimate& e) {
                   e.sd_x / 16.0,   e.sd_y / 16.0,   e.sd_theta_deg_q16 / 65536.0};
 }
 
-Pose pose_of(const turf::Pose& p) { return Pose{p.x / 16.0, p.y / 16.0, angle_to_deg_q16(p.theta) / 65536.0}; }
+FieldPose pose_of(const turf::Pose& p) { return FieldPose{p.x / 16.0, p.y / 16.0, angle_to_deg_q16(p.theta) / 65536.0}; }
 
 bool uses_lines(ReturnCondition c) { return c == ReturnCondition::lines || c == ReturnCondition::both; }
 bool uses_landmarks(ReturnCondition c) { return c == ReturnCondition::landmarks || c == ReturnCondition::both; }
 
 }  // namespace
 
-const char* condition_name(ReturnCondition c) {
-  switch (c) {
-    case ReturnCondition::dead_reckoning: return "dead-reckoning";
-    case ReturnCondition::landmarks: return "landmarks";
-    case ReturnCondition::lines: return "lines";
-    case ReturnCondition::both: return "both";
-  }
-  return "?";
-}
-
-bool parse_condition(const std::string& name, ReturnCondition* out) {
-  for (ReturnCondition c : {ReturnCondition::dead_reckoning, ReturnCondition::landmarks, ReturnCondition::lines,
-                            ReturnCondition::both}) {
-    if (name == condition_name(c)) {
-      *out = c;
-      return true;
-    }
-  }
-  return false;
-}
+const EnumName<ReturnCondition> kReturnConditionNames[4] = {{ReturnCondition::dead_reckoning, "dead-reckoning"},
+                                                             {ReturnCondition::landmarks, "landmarks"},
+                                                             {ReturnCondition::lines, "lines"},
+                                                             {ReturnCondition::both, "both"}};
 
 FilterParams simulation_filter_params() {
   FilterParams p = kDefaultFilterParams;
@@ -55,7 +39,7 @@ FilterParams simulation_filter_params() {
   return p;
 }
 
-Command return_behaviour(const Pose& e, bool obstacle, double obstacle_x) {
+Command return_behaviour(const FieldPose& e, bool obstacle, double obstacle_x) {
   if (obstacle) return side_step(obstacle_x >= 0 ? -1.0 : 1.0);
   double desired = std::atan2(-e.y_mm, std::max(kGoalX - e.x_mm, 300.0)) * 180.0 / kPi;
   if (std::fabs(e.y_mm) >= kWallAvoidY) desired = e.y_mm > 0 ? -45.0 : 45.0;
@@ -87,7 +71,7 @@ bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* er
   Estimate e = estimate_of(pe);
 
   // The truth starts where the samples are centred (sec. 6.3: the samples spread around it).
-  Pose truth = kReturnStart;
+  FieldPose truth = kReturnStart;
   const std::vector<OtherRobot> others{OtherRobot{kStandingRobot, Team::blue}};
   Observer observer(o.observe, o.render);
   bool measuring = false, seen_robot = false;
@@ -117,13 +101,13 @@ bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* er
       stood = 0;
       const bool obstacle = seen_robot && robot_age <= kRobotMemorySeconds && robot_y > 0 &&
                             robot_y < kAvoidAheadMm && std::fabs(robot_x) < kAvoidSideMm;
-      decision = return_behaviour(Pose{e.x, e.y, e.theta}, obstacle, robot_x);
+      decision = return_behaviour(FieldPose{e.x, e.y, e.theta}, obstacle, robot_x);
     }
     const Command c = pending;
     pending = decision;
 
     // The true motion: blocked by the standing robot or a wall.
-    const Pose moved = walk(truth, c, o.gait, gait, &gait_rng);
+    const FieldPose moved = walk(truth, c, o.gait, gait, &gait_rng);
     if (footprints_overlap(moved, kStandingRobot)) {
       ++out->collisions;
     } else if (!inside_field(q4_of_mm(moved.x_mm), q4_of_mm(moved.y_mm))) {
@@ -187,7 +171,7 @@ bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* er
     if (off > kConfusionErrorMm && std::hypot(e.sd_x, e.sd_y) < kConfusionSpreadMm) out->confused = true;
     if (o.progress) o.progress(k + 1, t + kStepSeconds);
     if (o.trace) {
-      ReturnStep step{t + kStepSeconds, truth, Pose{e.x, e.y, e.theta}, e.sd_x, e.sd_y, e.sd_theta, c, head,
+      ReturnStep step{t + kStepSeconds, truth, FieldPose{e.x, e.y, e.theta}, e.sd_x, e.sd_y, e.sd_theta, c, head,
                       used, static_cast<int>(seen.landmarks.size()), static_cast<int>(seen.robots.size()),
                       result.replaced, {}};
       for (const Particle& p : filter->particles) step.particles.push_back(pose_of(p.pose));

@@ -14,19 +14,20 @@
 #include "sim/observe.hpp"
 #include "sim/walker.hpp"
 #include "turf/localization.hpp"
+#include "turf/names.hpp"
 
 namespace turf {
 namespace sim {
 
 // What the filter is given (sec. 5.4.2): odometry alone, and landmarks, walls/lines or both.
 enum class ReturnCondition : std::uint8_t { dead_reckoning, landmarks, lines, both };
-const char* condition_name(ReturnCondition c);
-bool parse_condition(const std::string& name, ReturnCondition* out);
+extern const EnumName<ReturnCondition> kReturnConditionNames[4];  // dead-reckoning, landmarks, lines, both
+inline const char* condition_name(ReturnCondition c) { return name_in(kReturnConditionNames, c); }
 
 // The thesis's set-up (sec. 6.3).
-constexpr Pose kReturnStart{-950, 0, 90};
+constexpr FieldPose kReturnStart{-950, 0, 90};
 constexpr double kStartSdMm = 100.0, kStartSdDeg = 10.0;
-constexpr Pose kStandingRobot{0, 0, 90};  // the robot to avoid (Fig. 6.10)
+constexpr FieldPose kStandingRobot{0, 0, 90};  // the robot to avoid (Fig. 6.10)
 constexpr double kGoalX = 950.0;
 constexpr double kStopX = 870.0;          // stop when mean x + sd x > 870
 constexpr double kWallAvoidY = 700.0;     // avoid the wall when |mean y| >= 700
@@ -68,13 +69,13 @@ struct ReturnOptions {
 
 struct ReturnStep {
   double t_s;
-  Pose truth, estimate;
+  FieldPose truth, estimate;
   double sd_x_mm, sd_y_mm, sd_theta_deg;
   Command command;
   CameraState head;
   std::vector<SeenLine> lines;  // the readings weighed in this step
   int landmarks, robots_seen, replaced;
-  std::vector<Pose> particles;  // trace only
+  std::vector<FieldPose> particles;  // trace only
 };
 
 struct ReturnRun {
@@ -94,7 +95,7 @@ struct ReturnRun {
 // away from a robot within L_f ahead and L_s aside (obstacle_x > 0: it is on
 // the right); steer off a touch line when |mean y| >= 700; otherwise head for
 // the goal (950, 0), turning on the spot when more than 30 deg off.
-Command return_behaviour(const Pose& estimate, bool obstacle, double obstacle_x);
+Command return_behaviour(const FieldPose& estimate, bool obstacle, double obstacle_x);
 
 // One run; deterministic for (options.seed, run). False (with a message) when
 // the filter refuses its set-up or a camera state is impossible.

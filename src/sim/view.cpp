@@ -26,7 +26,7 @@ constexpr HalfPlane kFieldHalfPlanes[] = {
 constexpr double kFootprintX0 = -55, kFootprintX1 = 55, kFootprintY0 = -160, kFootprintY1 = 90;
 
 // The footprint's corners in the field.
-void footprint_corners(const Pose& r, double (&x)[4], double (&y)[4]) {
+void footprint_corners(const FieldPose& r, double (&x)[4], double (&y)[4]) {
   const double cx[4] = {kFootprintX0, kFootprintX1, kFootprintX1, kFootprintX0};
   const double cy[4] = {kFootprintY0, kFootprintY0, kFootprintY1, kFootprintY1};
   for (int k = 0; k < 4; ++k) robot_to_field(r, cx[k], cy[k], &x[k], &y[k]);
@@ -52,7 +52,7 @@ FloorSegment feature_segment(int index) {
   return FloorSegment{rho * nx + lo * dx, rho * ny + lo * dy, rho * nx + hi * dx, rho * ny + hi * dy};
 }
 
-void line_from_pose(const Pose& pose, int index, double* lambda_mm, double* zeta_deg) {
+void line_from_pose(const FieldPose& pose, int index, double* lambda_mm, double* zeta_deg) {
   double nx = 0, ny = 0, rho = 0;
   field_line_normal(kFieldLines[index], &nx, &ny, &rho);
   // The foot of the perpendicular from the robot (eq. 4.3.3-4.3.4), then in
@@ -79,7 +79,7 @@ bool sees_point(const View& view, double x_mm, double y_mm, double z_mm) {
   return u >= -0.5 && u <= kErs1100Camera.width - 0.5 && v >= -0.5 && v <= kErs1100Camera.height - 0.5;
 }
 
-double visible_length_mm(const View& view, const Pose& pose, int index) {
+double visible_length_mm(const View& view, const FieldPose& pose, int index) {
   const FloorSegment s = feature_segment(index);
   const double length = std::hypot(s.x1 - s.x0, s.y1 - s.y0);
   const int samples = static_cast<int>(length / kViewSampleMm);
@@ -93,14 +93,14 @@ double visible_length_mm(const View& view, const Pose& pose, int index) {
   return samples > 0 ? seen * length / samples : 0.0;
 }
 
-void nearest_footprint_point(const Pose& robot, double px, double py, double* x, double* y) {
+void nearest_footprint_point(const FieldPose& robot, double px, double py, double* x, double* y) {
   double xr = 0, yr = 0;
   field_to_robot(robot, px, py, &xr, &yr);
   robot_to_field(robot, std::clamp(xr, kFootprintX0, kFootprintX1), std::clamp(yr, kFootprintY0, kFootprintY1), x,
                  y);
 }
 
-void footprint_outline_point(const Pose& robot, int k, double* x, double* y) {
+void footprint_outline_point(const FieldPose& robot, int k, double* x, double* y) {
   // The perimeter, 2 (110 + 250) = 720 mm, walked from the rear right corner.
   const double w = kFootprintX1 - kFootprintX0, h = kFootprintY1 - kFootprintY0;
   double s = (k % kFootprintOutlinePoints) * 2 * (w + h) / kFootprintOutlinePoints;
@@ -117,12 +117,12 @@ void footprint_outline_point(const Pose& robot, int k, double* x, double* y) {
   robot_to_field(robot, xr, yr, x, y);
 }
 
-bool footprints_overlap(const Pose& a, const Pose& b) {
+bool footprints_overlap(const FieldPose& a, const FieldPose& b) {
   // Separating axes: the two rectangles' own axes.
   double ax[4], ay[4], bx[4], by[4];
   footprint_corners(a, ax, ay);
   footprint_corners(b, bx, by);
-  for (const Pose* p : {&a, &b}) {
+  for (const FieldPose* p : {&a, &b}) {
     const double s = std::sin(rad(p->theta_deg)), c = std::cos(rad(p->theta_deg));
     const double axes[2][2] = {{s, -c}, {c, s}};  // the robot's x and y axes in the field
     for (const auto& n : axes) {

@@ -23,7 +23,7 @@ FloorSegment feature_segment(int index);
 
 // Eq. 4.3.9-4.3.10 from a true pose: lambda (mm) and zeta (deg, (-180, 180])
 // of feature `index`'s line.
-void line_from_pose(const Pose& pose, int index, double* lambda_mm, double* zeta_deg);
+void line_from_pose(const FieldPose& pose, int index, double* lambda_mm, double* zeta_deg);
 
 // The thesis's noise model of a wall/line reading at distance lambda (eq.
 // 4.3.12: sigma_lambda in mm; eq. 4.3.13: sigma_zeta in deg).
@@ -46,19 +46,19 @@ bool sees_point(const View& view, double x_mm, double y_mm, double z_mm);
 // The length (mm) of feature `index`'s in-field segment that the view sees,
 // measured at every kViewSampleMm along it.
 constexpr double kViewSampleMm = 10.0;
-double visible_length_mm(const View& view, const Pose& pose, int index);
+double visible_length_mm(const View& view, const FieldPose& pose, int index);
 
 // The nearest point of a robot's footprint (legs and head: x in [-55, 55],
 // y in [-160, 90] of its own frame) to a field point (px, py), in the field.
-void nearest_footprint_point(const Pose& robot, double px, double py, double* x, double* y);
+void nearest_footprint_point(const FieldPose& robot, double px, double py, double* x, double* y);
 
 // Points of a footprint's outline in the field, every 10 mm or so (k in
 // [0, kFootprintOutlinePoints)).
 constexpr int kFootprintOutlinePoints = 72;
-void footprint_outline_point(const Pose& robot, int k, double* x, double* y);
+void footprint_outline_point(const FieldPose& robot, int k, double* x, double* y);
 
 // Whether two robots' footprints overlap (they touch).
-bool footprints_overlap(const Pose& a, const Pose& b);
+bool footprints_overlap(const FieldPose& a, const FieldPose& b);
 
 // n . p - rho of feature `index` (field_line_normal): the signed distance
 // (mm) from a field point to its centre line.

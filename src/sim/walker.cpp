@@ -36,7 +36,7 @@ Gait draw_gait(const GaitModel& m, Random* rng) {
   return g;
 }
 
-Pose walk(const Pose& pose, const Command& c, const GaitModel& m, const Gait& g, Random* rng) {
+FieldPose walk(const FieldPose& pose, const Command& c, const GaitModel& m, const Gait& g, Random* rng) {
   if (is_standing(c)) return pose;
   const double length = std::hypot(c.dx_mm, c.dy_mm);
   const double st = std::max(m.translation_noise * length, m.translation_noise_min_mm);
@@ -44,15 +44,15 @@ Pose walk(const Pose& pose, const Command& c, const GaitModel& m, const Gait& g,
   const double dx = g.stride * c.dx_mm + st * rng->normal();
   const double dy = g.stride * c.dy_mm + st * rng->normal();
   const double dtheta = c.dtheta_deg + g.drift_deg + sr * rng->normal();
-  Pose next = pose;
+  FieldPose next = pose;
   robot_to_field(pose, dx, dy, &next.x_mm, &next.y_mm);  // move (eq. 4.3.5), then turn
   next.theta_deg = wrap_deg(pose.theta_deg + dtheta);
   return next;
 }
 
 void carry_point(const Command& c, double* x, double* y) {
-  const Pose before{0, 0, 90};  // its robot frame is the field's
-  Pose after{0, 0, 90 + c.dtheta_deg};
+  const FieldPose before{0, 0, 90};  // its robot frame is the field's
+  FieldPose after{0, 0, 90 + c.dtheta_deg};
   robot_to_field(before, c.dx_mm, c.dy_mm, &after.x_mm, &after.y_mm);
   field_to_robot(after, *x, *y, x, y);
 }

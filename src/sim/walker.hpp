@@ -68,7 +68,7 @@ struct Gait {
 Gait draw_gait(const GaitModel& model, Random* rng);
 
 // The true motion of one command (standing still: none).
-Pose walk(const Pose& pose, const Command& c, const GaitModel& model, const Gait& gait, Random* rng);
+FieldPose walk(const FieldPose& pose, const Command& c, const GaitModel& model, const Gait& gait, Random* rng);
 
 // A point of the robot frame before command c, in the frame after it (the
 // command as the robot believes it walked): how a robot carries what it saw.

@@ -41,13 +41,13 @@ const RobotPart kRobotPartsGeometry[kRobotParts] = {
 };
 const double kRobotFeet[4][2] = {{-42.5, 0.0}, {42.5, 0.0}, {-42.5, -130.0}, {42.5, -130.0}};
 
-void robot_to_field(const Pose& pose, double xr, double yr, double* x, double* y) {
+void robot_to_field(const FieldPose& pose, double xr, double yr, double* x, double* y) {
   const double s = std::sin(rad(pose.theta_deg)), c = std::cos(rad(pose.theta_deg));
   *x = pose.x_mm + xr * s + yr * c;
   *y = pose.y_mm - xr * c + yr * s;
 }
 
-void field_to_robot(const Pose& pose, double x, double y, double* xr, double* yr) {
+void field_to_robot(const FieldPose& pose, double x, double y, double* xr, double* yr) {
   const double s = std::sin(rad(pose.theta_deg)), c = std::cos(rad(pose.theta_deg));
   const double dx = x - pose.x_mm, dy = y - pose.y_mm;
   *xr = dx * s - dy * c;
@@ -110,7 +110,7 @@ World::World(const SceneSpec& spec) : spec_(spec) {
   }
 
   for (std::size_t r = 0; r < spec.robots.size(); ++r) {
-    const Pose& p = spec.robots[r].pose;
+    const FieldPose& p = spec.robots[r].pose;
     const double yaw = rad(p.theta_deg - 90.0);  // the robot's x axis (its right)
     for (const RobotPart& part : kRobotPartsGeometry) {
       double cx = 0, cy = 0;

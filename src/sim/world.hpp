@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "turf/field.hpp"
+#include "turf/robots.hpp"  // Team
 
 namespace turf {
 namespace sim {
@@ -30,14 +31,12 @@ inline Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a
 
 // A pose on the field: the point below the midpoint of the front shoulders,
 // and the heading theta from the field's x axis to the robot's forward axis.
-struct Pose {
+struct FieldPose {
   double x_mm, y_mm, theta_deg;
 };
 
-enum class Team : std::uint8_t { red, blue };
-
 struct OtherRobot {
-  Pose pose;
+  FieldPose pose;
   Team team;
 };
 
@@ -152,8 +151,8 @@ extern const double kRobotFeet[4][2];     // foot centres (x, y) in the robot's 
 
 // A point in a robot's frame (x right, y forward) to the field, and back
 // (thesis eq. 4.3.5: robotTfield).
-void robot_to_field(const Pose& pose, double xr, double yr, double* x, double* y);
-void field_to_robot(const Pose& pose, double x, double y, double* xr, double* yr);
+void robot_to_field(const FieldPose& pose, double xr, double yr, double* x, double* y);
+void field_to_robot(const FieldPose& pose, double x, double y, double* xr, double* yr);
 
 }  // namespace sim
 }  // namespace turf

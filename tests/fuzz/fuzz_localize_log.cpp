@@ -1,4 +1,4 @@
-// Fuzz target: `turf localize`'s log reader (src/cli/localize_log.hpp) on one
+// Fuzz target: `turf localize`'s log reader (src/eval/localize_log.hpp) on one
 // arbitrary line.
 // Properties: a line that is not JSON, or not an init line or a step as
 // docs/localization.md describes them, is refused with a status from the
@@ -10,21 +10,21 @@
 #include <cstdint>
 #include <string>
 
-#include "cli/localize_log.hpp"
+#include "eval/localize_log.hpp"
 #include "fuzz_input.hpp"
-#include "sim/json.hpp"
+#include "host/json.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace turf;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  sim::Json line;
+  host::Json line;
   std::string why;
-  if (!sim::parse_json(text, &line, &why)) return 0;
-  cli::Problem p;
+  if (!host::parse_json(text, &line, &why)) return 0;
+  eval::Problem p;
   bool taken = false;
-  if (cli::is_init_line(line)) {
-    cli::Init init{};
-    taken = cli::parse_init(line, &init, &p);
+  if (eval::is_init_line(line)) {
+    eval::Init init{};
+    taken = eval::parse_init(line, &init, &p);
     if (taken) {
       FUZZ_CHECK(init.sd_mm >= 0 && init.sd_mm <= 2000 * kMmOne);
       FUZZ_CHECK(init.sd_deg_q16 >= 0 && init.sd_deg_q16 <= 180 * kQ16One);
@@ -34,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } else {
     Odometry odometry{};
     StepReadings readings{};
-    taken = cli::parse_step(line, &odometry, &readings, &p);
+    taken = eval::parse_step(line, &odometry, &readings, &p);
     if (taken) {
       FUZZ_CHECK(odometry_in_range(odometry));
       FUZZ_CHECK(check_step_readings(readings, kDefaultFilterParams) == Status::ok);

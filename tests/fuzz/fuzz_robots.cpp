@@ -88,7 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(f.phi_step == sd.phi_step && f.found == sd.found && f.chosen == sd.chosen && f.foot_x == sd.foot_x &&
                f.foot_y == sd.foot_y && f.carpet_distance == sd.carpet_distance);
     const RobotObservation& o = r.observations[k];
-    const ref::ObservationD ro = ref::observe_foot(sd, rule, exact, kErs1100Camera, camera.kind);
+    const ref::FootObservationD ro = ref::observe_foot(sd, rule, exact, kErs1100Camera, camera.kind);
     FUZZ_CHECK(o.status == ro.status);
     if (o.status == Status::ok) {
       FUZZ_CHECK(std::hypot(o.position.x / 16.0 - ro.x_mm, o.position.y / 16.0 - ro.y_mm) <=

@@ -1,0 +1,178 @@
+#include "eval/frame_reports.hpp"
+
+#include <memory>
+
+#include "reference/lines.hpp"
+#include "reference/robots.hpp"
+#include "turf/names.hpp"
+
+namespace turf {
+namespace eval {
+
+namespace {
+
+void reference_lines(const FrameWithCamera& in, const LineParams& params, LinesReport* out) {
+  const ref::LinesD r =
+      ref::extract_lines(in.frame, in.ref_transform, kErs1100Camera, in.kind, params, ref::Flavour::reference);
+  out->edge_points = static_cast<int>(r.points.size());
+  for (const ref::EdgePointD& p : r.points) out->points.push_back(EdgePointReport{p.x, p.y, p.polarity});
+  for (std::size_t k = 0; k < r.segments.size(); ++k) {
+    const ref::SegmentD& g = r.segments[k];
+    const ref::ObservationD& o = r.observations[k];
+    out->segments.push_back(SegmentReport{g.polarity, g.m, g.rho, g.votes, g.reliability, g.kind,
+                                          {g.x0, g.y0, g.x1, g.y1}, o.status, {o.clipped[0], o.clipped[1]},
+                                          {o.end_mm[0], o.end_mm[1], o.end_mm[2], o.end_mm[3]}, o.lambda_mm,
+                                          o.zeta_deg, o.field_toward_robot});
+  }
+}
+
+bool core_lines(const FrameWithCamera& in, const LineParams& params, LinesReport* out, Failure* f) {
+  const auto workspace = std::make_unique<LineWorkspace>();
+  LineResult r{};
+  const Status s = extract_lines(in.frame, in.transform, in.model, params, workspace.get(), &r);
+  if (s != Status::ok) return fail(f, s, "the wall/line step failed");
+  out->edge_points = r.edge_points;
+  out->edge_points_dropped = r.edge_points_dropped;
+  for (int k = 0; k < workspace->points.count; ++k) {
+    const EdgePoint& e = workspace->points.points[k];
+    out->points.push_back(EdgePointReport{e.x / 256.0, e.y / 256.0, e.polarity});
+  }
+  for (int k = 0; k < r.count; ++k) {
+    const LineSegment& g = r.segments[k];
+    const LineObservation& o = r.observations[k];
+    out->segments.push_back(SegmentReport{
+        g.polarity, g.m, g.rho, g.votes, g.reliability, g.kind,
+        {g.x0 / 256.0, g.y0 / 256.0, g.x1 / 256.0, g.y1 / 256.0}, o.status, {o.clipped[0], o.clipped[1]},
+        {o.end[0].x / 16.0, o.end[0].y / 16.0, o.end[1].x / 16.0, o.end[1].y / 16.0}, o.lambda / 16.0,
+        angle_to_deg_q16(o.zeta) / 65536.0, o.field_toward_robot});
+  }
+  return true;
+}
+
+Json segment_json(const SegmentReport& s) {
+  const bool usable = s.status == Status::ok;
+  const bool grounded = usable || s.status == Status::degenerate_segment;
+  return Json{{"polarity", enum_name(s.polarity)},
+              {"theta_deg", 2 * s.m},
+              {"rho_px", s.rho},
+              {"votes", s.votes},
+              {"reliability", s.reliability},
+              {"kind", enum_name(s.kind)},
+              {"end_px", s.end_px},
+              {"end_mm", grounded ? Json(s.end_mm) : Json()},
+              {"clipped", s.clipped},
+              {"lambda_mm", usable ? Json(s.lambda_mm) : Json()},
+              {"zeta_deg", usable ? Json(s.zeta_deg) : Json()},
+              {"field_toward_robot", usable ? Json(s.field_toward_robot) : Json()},
+              {"usable", usable},
+              {"why_unusable", usable ? Json() : Json(status_name(s.status))}};
+}
+
+void reference_robots(const FrameWithCamera& in, FootRule rule, RobotsReport* out) {
+  const ref::Planes planes = ref::median_filter(in.frame);
+  double phi_deg = 0;
+  out->tilt = ref::image_tilt(in.ref_transform, &phi_deg);
+  for (const ref::BlobD& b : ref::find_stickers(planes)) {
+    RobotReport r{b.team, b.pixels, b.centre_x, b.centre_y, false, {}, {}, {}, 0, 0, false, out->tilt, 0, 0, 0};
+    if (out->tilt == Status::ok) {
+      const ref::SearchD s = ref::search_foot(in.frame, planes, b.centre_x, b.centre_y, phi_deg);
+      r.searched = true;
+      for (int i = 0; i < kFootSearches; ++i) {
+        r.start[i][0] = s.start_x[i];
+        r.start[i][1] = s.start_y[i];
+        r.result[i] = s.result[i];
+        r.pixel[i][0] = s.pixel_x[i];
+        r.pixel[i][1] = s.pixel_y[i];
+      }
+      r.foot_x = s.foot_x;
+      r.foot_y = s.foot_y;
+      r.found = s.found;
+      const ref::FootObservationD o = ref::observe_foot(s, rule, in.ref_transform, kErs1100Camera, in.kind);
+      r.status = o.status;
+      r.x_mm = o.x_mm;
+      r.y_mm = o.y_mm;
+      r.distance_mm = o.distance_mm;
+    }
+    out->robots.push_back(r);
+  }
+}
+
+bool core_robots(const FrameWithCamera& in, FootRule rule, RobotsReport* out, Failure* f) {
+  const auto workspace = std::make_unique<RobotWorkspace>();
+  const auto result = std::make_unique<RobotResult>();
+  const Status s = extract_robots(in.frame, in.transform, in.model, rule, workspace.get(), result.get());
+  if (s != Status::ok) return fail(f, s, "the robot step failed");
+  out->tilt = result->tilt;
+  for (int k = 0; k < result->count; ++k) {
+    const StickerBlob& b = result->blobs[k];
+    const FootSearch& fs = result->searches[k];
+    const RobotObservation& o = result->observations[k];
+    const bool searched = out->tilt == Status::ok;
+    RobotReport r{b.team, b.pixels, b.centre_x / 256.0, b.centre_y / 256.0, searched, {}, {}, {}, fs.foot_x,
+                  fs.foot_y, o.found, o.status, o.position.x / 16.0, o.position.y / 16.0, o.distance / 16.0};
+    for (int i = 0; searched && i < kFootSearches; ++i) {
+      r.start[i][0] = fs.start_x[i] / 16384.0;
+      r.start[i][1] = fs.start_y[i] / 16384.0;
+      r.result[i] = fs.result[i];
+      r.pixel[i][0] = fs.pixel_x[i];
+      r.pixel[i][1] = fs.pixel_y[i];
+    }
+    out->robots.push_back(r);
+  }
+  return true;
+}
+
+Json robot_json(const RobotReport& r) {
+  const bool usable = r.status == Status::ok;
+  return Json{{"team", enum_name(r.team)},
+              {"pixels", r.pixels},
+              {"centre_px", {r.centre_x, r.centre_y}},
+              {"foot_px", r.searched ? Json{r.foot_x, r.foot_y} : Json()},
+              {"found", r.found},
+              {"x_mm", usable ? Json(r.x_mm) : Json()},
+              {"y_mm", usable ? Json(r.y_mm) : Json()},
+              {"distance_mm", usable ? Json(r.distance_mm) : Json()},
+              {"usable", usable},
+              {"why_unusable", usable ? Json() : Json(status_name(r.status))}};
+}
+
+}  // namespace
+
+bool report_lines(const FrameWithCamera& input, const LineParams& params, Implementation impl, LinesReport* out,
+                  Failure* f) {
+  if (impl == Implementation::core) return core_lines(input, params, out, f);
+  reference_lines(input, params, out);
+  return true;
+}
+
+Json lines_json(const LinesReport& r, bool with_points) {
+  Json segments = Json::array();
+  for (const SegmentReport& s : r.segments) segments.push_back(segment_json(s));
+  Json out = {{"status", "ok"},
+              {"edge_points", r.edge_points},
+              {"edge_points_dropped", r.edge_points_dropped},
+              {"segments", std::move(segments)}};
+  if (with_points) {
+    Json points = Json::array();
+    for (const EdgePointReport& p : r.points) {
+      points.push_back(Json{{"x", p.x}, {"y", p.y}, {"polarity", enum_name(p.polarity)}});
+    }
+    out["points"] = std::move(points);
+  }
+  return out;
+}
+
+bool report_robots(const FrameWithCamera& input, FootRule rule, Implementation impl, RobotsReport* out, Failure* f) {
+  if (impl == Implementation::core) return core_robots(input, rule, out, f);
+  reference_robots(input, rule, out);
+  return true;
+}
+
+Json robots_json(const RobotsReport& r) {
+  Json robots = Json::array();
+  for (const RobotReport& robot : r.robots) robots.push_back(robot_json(robot));
+  return Json{{"status", "ok"}, {"tilt", status_name(r.tilt)}, {"robots", std::move(robots)}};
+}
+
+}  // namespace eval
+}  // namespace turf

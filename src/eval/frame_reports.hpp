@@ -1,0 +1,76 @@
+// One frame's walls/lines and robots, from the core or from the double
+// reference, in one form for `turf lines` and `turf robots` (JSON,
+// pictures) and their differential checks (host only).
+#ifndef TURF_EVAL_FRAME_REPORTS_HPP
+#define TURF_EVAL_FRAME_REPORTS_HPP
+
+#include <vector>
+
+#include "eval/frame_input.hpp"
+#include "host/json.hpp"
+#include "turf/lines.hpp"
+#include "turf/robots.hpp"
+
+namespace turf {
+namespace eval {
+
+using host::Json;
+
+enum class Implementation : std::uint8_t { core, reference };
+
+struct EdgePointReport {
+  double x, y;  // px
+  Polarity polarity;
+};
+
+struct SegmentReport {
+  Polarity polarity;
+  int m, rho, votes, reliability;
+  LineKind kind;
+  double end_px[4];
+  Status status;  // the observation's
+  bool clipped[2];
+  double end_mm[4], lambda_mm, zeta_deg;
+  bool field_toward_robot;
+};
+
+struct LinesReport {
+  int edge_points = 0, edge_points_dropped = 0;
+  std::vector<EdgePointReport> points;
+  std::vector<SegmentReport> segments;
+};
+
+// Failures: the wall/line step's status.
+bool report_lines(const FrameWithCamera& input, const LineParams& params, Implementation impl, LinesReport* out,
+                  Failure* f);
+// docs/lines.md ("Command line"): {"status","edge_points","edge_points_dropped","segments"[,"points"]}.
+Json lines_json(const LinesReport& r, bool with_points);
+
+struct RobotReport {
+  Team team;
+  int pixels;
+  double centre_x, centre_y;
+  bool searched;  // a foot search was made (phi defined)
+  double start[kFootSearches][2];
+  SearchResult result[kFootSearches];
+  int pixel[kFootSearches][2];
+  int foot_x, foot_y;
+  bool found;
+  Status status;  // the observation's
+  double x_mm, y_mm, distance_mm;
+};
+
+struct RobotsReport {
+  Status tilt = Status::ok;
+  std::vector<RobotReport> robots;
+};
+
+// Failures: the robot step's status.
+bool report_robots(const FrameWithCamera& input, FootRule rule, Implementation impl, RobotsReport* out, Failure* f);
+// docs/robots.md ("Command line"): {"status","tilt","robots"}.
+Json robots_json(const RobotsReport& r);
+
+}  // namespace eval
+}  // namespace turf
+
+#endif  // TURF_EVAL_FRAME_REPORTS_HPP
