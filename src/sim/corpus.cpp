@@ -1,8 +1,8 @@
 #include "sim/corpus.hpp"
 
 #include <cmath>
+#include <cstdio>
 
-#include "reference/text.hpp"
 #include "sim/random.hpp"
 
 #include "turf/camera.hpp"
@@ -11,6 +11,14 @@ namespace turf {
 namespace sim {
 
 namespace {
+
+// A frame's name from a printf format and its numbers (every name is short).
+template <typename... Numbers>
+std::string frame_name(const char* format, Numbers... numbers) {
+  char name[64];
+  std::snprintf(name, sizeof name, format, numbers...);
+  return name;
+}
 
 CameraState posture(const char* name, double tilt, double pan, double roll) {
   LegHeights legs{};
@@ -50,7 +58,7 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
   // zeta = -30 deg (ahead and to the right), tilt and pan in 5 deg steps.
   for (int tilt = -35; tilt <= 15; tilt += 5) {
     for (int pan = -60; pan <= 60; pan += 5) {
-      b.add(format("line400_t%+03d_p%+03d", tilt, pan), "line400", angles(tilt, pan), Pose{-550, 0, -150},
+      b.add(frame_name("line400_t%+03d_p%+03d", tilt, pan), "line400", angles(tilt, pan), Pose{-550, 0, -150},
             posture("forward2", tilt, pan, 0), SceneSpec{});
     }
   }
@@ -61,7 +69,7 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
       for (int pan = -30; pan <= 30; pan += 10) {
         SceneSpec scene;
         scene.painted_lines = false;
-        b.add(format("touch_d%04d_t%+03d_p%+03d", d, tilt, pan), "touch",
+        b.add(frame_name("touch_d%04d_t%+03d_p%+03d", d, tilt, pan), "touch",
               angles(tilt, pan).set("distance_mm", Json::number(d)), Pose{-400, 900.0 - d, 90},
               posture("forward2", tilt, pan, 0), scene);
       }
@@ -84,8 +92,8 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
         }
         Json params = angles(tilt, pan);
         params.set("d_mm", d >= 0 ? Json::number(d) : Json());
-        b.add(d >= 0 ? format("table51_d%03d_p%+03d_t%+03d", d, pan, tilt)
-                     : format("table51_none_p%+03d_t%+03d", pan, tilt),
+        b.add(d >= 0 ? frame_name("table51_d%03d_p%+03d_t%+03d", d, pan, tilt)
+                     : frame_name("table51_none_p%+03d_t%+03d", pan, tilt),
               "table51", std::move(params), Pose{-550, 0, 180}, posture("forward2", tilt, pan, 0), scene);
       }
     }
@@ -97,7 +105,7 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
       for (int pan = -30; pan <= 30; pan += 10) {
         SceneSpec scene;
         scene.robots.push_back(OtherRobot{Pose{-800.0 + d + 12.5, 0, 180}, d % 200 ? Team::red : Team::blue});
-        b.add(format("robot_d%04d_t%+03d_p%+03d", d, tilt, pan), "robot_ahead",
+        b.add(frame_name("robot_d%04d_t%+03d_p%+03d", d, tilt, pan), "robot_ahead",
               angles(tilt, pan).set("distance_mm", Json::number(d)), Pose{-800, 0, 0},
               posture("forward2", tilt, pan, 0), scene);
       }
@@ -134,7 +142,7 @@ std::vector<CorpusFrame> corpus_frames(std::uint64_t seed, const RenderSettings&
     const char* p = names[static_cast<int>(rng.uniform() * kThesisPostureCount) % kThesisPostureCount];
     const double tilt = rng.range(-60, 15), pan = rng.range(-90, 90), roll = rng.range(-10, 10);
     Json params = Json::object().set("robots", Json::number(robots)).set("posture", Json::string(p));
-    b.add(format("random_%04d", i), "random", std::move(params), pose, posture(p, tilt, pan, roll), scene);
+    b.add(frame_name("random_%04d", i), "random", std::move(params), pose, posture(p, tilt, pan, roll), scene);
   }
   return b.frames;
 }

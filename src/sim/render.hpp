@@ -1,7 +1,10 @@
 // The synthetic camera (host only): renders a frame the way the ERS-1100's
 // camera would see the world, with its ground truth. Rays come from the
-// reference camera geometry (src/reference/camera_geometry.hpp), so the
-// camera model is the one the library measures with.
+// synthetic camera's own forward camera (sim/camera.hpp), written from the
+// thesis's equations apart from the double reference, so that the reference
+// that checks the frames (tests/test_synthetic_camera.cpp) is an independent
+// oracle; the camera model (pinhole or the thesis's) is the one the library
+// measures with.
 #ifndef TURF_SIM_RENDER_HPP
 #define TURF_SIM_RENDER_HPP
 
@@ -10,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "reference/camera_geometry.hpp"
+#include "sim/camera.hpp"
 #include "sim/json.hpp"
 #include "sim/world.hpp"
 #include "turf/frame.hpp"
@@ -18,14 +21,13 @@
 namespace turf {
 namespace sim {
 
-// The camera's state: head angles (deg) and leg heights (mm, or a posture).
-struct CameraState {
-  double tilt_deg = 0, pan_deg = 0, roll_deg = 0;
-  std::array<double, 3> legs_mm{{80, 75, 125}};
-};
-// A camera state in the core's formats (q16 degrees, 1/16 mm; rounded to nearest).
+// A camera state (sim/camera.hpp) in the core's formats (q16 degrees, 1/16
+// mm; rounded to nearest).
 HeadAngles head_angles(const CameraState& s);
 LegHeights leg_heights(const CameraState& s);
+// The same state read back from those formats: what the core would see of
+// it, in degrees (as the core's Angle holds them: [-180, 180)) and mm.
+CameraState core_resolution(const CameraState& s);
 
 // The camera's imperfections, each a named knob (docs/synthetic_camera.md).
 struct RenderSettings {
@@ -83,7 +85,7 @@ struct TruthLandmark {
 
 struct Truth {
   Pose pose;
-  CameraState actual;  // the head angles and legs the frame was rendered with
+  CameraState actual;  // the actual head angles and legs: the frame was rendered at their core_resolution
   std::vector<TruthLine> lines;
   std::vector<TruthRobot> robots;
   std::vector<TruthLandmark> landmarks;
@@ -117,8 +119,9 @@ Json sidecar_json(const RenderRequest& request, const Truth& truth);
 // The coverage of painted line in the pixel (col, row) when all of it sees
 // the field's floor, exactly (the projective image of the pixel's footprint
 // clipped to the lines); false when a corner of the pixel misses the floor.
-bool floor_line_coverage(const World& world, const ref::Transform& transform, const Pose& pose, CameraKind kind,
-                         int col, int row, double* coverage);
+// `camera` is the observer's (make_camera), standing at `pose`.
+bool floor_line_coverage(const World& world, const Camera& camera, const Pose& pose, int col, int row,
+                         double* coverage);
 
 }  // namespace sim
 }  // namespace turf

@@ -68,14 +68,14 @@ double sigma_lambda_mm(double l) { return 0.0002 * l * l - 0.0869 * l + 19.695; 
 double sigma_zeta_deg(double l) { return 0.0000007 * l * l + 0.0007 * l + 3.3993; }
 
 bool make_view(const CameraState& state, CameraKind kind, View* out) {
-  out->kind = kind;
-  return ref::camera_transform(kErs1100, head_angles(state), leg_heights(state), &out->transform) == Status::ok;
+  // The state as the renderer takes it (render.cpp), so that --observe model
+  // and --observe frames see the floor through the same camera.
+  return make_camera(core_resolution(state), kind, &out->camera) == Status::ok;
 }
 
 bool sees_point(const View& view, double x_mm, double y_mm, double z_mm) {
-  const double p[3] = {x_mm, y_mm, z_mm};
   double u = 0, v = 0;
-  if (ref::project(view.transform, kErs1100Camera, view.kind, p, &u, &v) != Status::ok) return false;
+  if (view.camera.project(Vec3{x_mm, y_mm, z_mm}, &u, &v) != Status::ok) return false;
   return u >= -0.5 && u <= kErs1100Camera.width - 0.5 && v >= -0.5 && v <= kErs1100Camera.height - 0.5;
 }
 

@@ -6,7 +6,7 @@
 #ifndef TURF_SIM_VIEW_HPP
 #define TURF_SIM_VIEW_HPP
 
-#include "reference/camera_geometry.hpp"
+#include "sim/camera.hpp"
 #include "sim/random.hpp"
 #include "sim/render.hpp"
 #include "sim/world.hpp"
@@ -35,10 +35,9 @@ double sigma_zeta_deg(double lambda_mm);
 // wall/line step's max_range, docs/lines.md).
 constexpr double kViewRangeMm = 4000.0;
 struct View {
-  ref::Transform transform;
-  CameraKind kind;
+  Camera camera;  // at the state's core_resolution, as the renderer's
 };
-// False when the camera state is impossible (camera_transform's statuses).
+// False when the camera state is impossible (camera_pose's statuses).
 bool make_view(const CameraState& state, CameraKind kind, View* out);
 // Whether the point (x, y, z) of Sigma_robot (mm) projects into the image.
 bool sees_point(const View& view, double x_mm, double y_mm, double z_mm);
