@@ -191,11 +191,11 @@ build/host/cyclecount: toolchain/cyclecount.cpp
 # The scenario corpus (docs/synthetic_camera.md), rendered once by the host
 # CLI: the tests of every ISA read the same files (build/corpus), the
 # accuracy experiments read it and its clean twin (build/corpus-clean).
-# Re-rendered when what renders it changes (the renderer, the reference
-# geometry it takes its rays from, the core's tables of the field and
-# postures, the corpus command), not on every change of the CLI.
+# Re-rendered when what renders it changes (the renderer and its camera, the
+# side files' writer, the core's tables of the field and postures, the corpus
+# command), not on every change of the CLI.
 CORPUS_SEED := 1
-CORPUS_DEPS := build/host/libturf_sim.a build/host/libturf_ref.a build/host/src/core/tables.o \
+CORPUS_DEPS := build/host/libturf_sim.a build/host/libturf_host.a build/host/src/core/tables.o \
   src/cli/corpus_command.cpp | build/host/turf
 build/corpus/index.json: $(CORPUS_DEPS)
 	@rm -rf $(@D) && mkdir -p $(@D)
@@ -244,8 +244,8 @@ build/mipsel/cycle_harness: build/mipsel/bench/cycle_harness.o build/mipsel/libt
 # The corpus packed for the cycles and benchmarks of the wall/line and robot
 # steps: frames and camera readings in one binary file that qemu runs read
 # without JSON (bench/frame_pack.hpp).
-build/host/pack_frames: build/host/bench/pack_frames.o build/host/libturf_sim.a build/host/libturf.a
-	$(CXX_host) -o $@ $^
+build/host/pack_frames: build/host/bench/pack_frames.o $(HOST_LIBS_host)
+	$(CXX_host) -o $@ $^ -pthread
 build/corpus.pack: build/host/pack_frames build/corpus/index.json
 	build/host/pack_frames build/corpus $@
 -include build/mipsel/bench/cycle_harness.d build/host/bench/pack_frames.d

@@ -26,7 +26,7 @@ double Stat::rms() const {
   return v.empty() ? kNaN : std::sqrt(s / static_cast<double>(v.size()));
 }
 
-Json num(double x) { return std::isfinite(x) ? Json(std::round(x * 1e4) / 1e4) : Json(); }
+Json num(double x) { return std::isfinite(x) ? number(std::round(x * 1e4) / 1e4) : Json(); }
 
 Json number(double x) {
   return x == std::floor(x) && std::fabs(x) < 9007199254740992.0 ? Json(static_cast<long long>(x)) : Json(x);

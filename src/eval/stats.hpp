@@ -27,7 +27,8 @@ struct Stat {
   double rms() const;
 };
 
-// A measurement for JSON: rounded to 1e-4 (the tables' resolution), null when not finite.
+// A measurement for JSON: rounded to 1e-4 (the tables' resolution), null
+// when not finite, written as number() writes it.
 Json num(double x);
 // A number for JSON as it is, written as an integer when it is whole (so a
 // distance of 100 mm reads 100, not 100.0).

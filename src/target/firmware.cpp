@@ -2,7 +2,7 @@
 // (docs/embedding.md). Static, every object in static storage, the heap
 // closed from main() on (no_heap.cpp), one process_frame call a frame.
 //
-//   turf_firmware [--stride N] [--line-reset never|lenser|thesis] [--watermark] [--try-malloc]
+//   turf_firmware [--stride N] [--line-reset thesis|lenser|never] [--watermark] [--try-malloc]
 //                 < build/corpus.pack
 //
 // Frames arrive on standard input as frame-pack records (bench/frame_pack.hpp:
@@ -28,6 +28,7 @@
 #include "bench/frame_pack.hpp"
 #include "target/digest.hpp"
 #include "target/no_heap.hpp"
+#include "turf/names.hpp"
 #include "turf/process_frame.hpp"
 
 namespace {
@@ -205,20 +206,15 @@ int main(int argc, char** argv) {
       stride = parse_positive(argv[++i]);
       if (stride == 0) fail("--stride wants a whole number 1 .. 100000", 2);
     } else if (same(a, "--line-reset") && i + 1 < argc) {
-      const char* rule = argv[++i];
-      if (same(rule, "never")) {
-        params.line_reset = ResetRule::never;
-      } else if (same(rule, "thesis")) {
-        params.line_reset = ResetRule::thesis;
-      } else if (!same(rule, "lenser")) {
-        fail("--line-reset wants never, lenser or thesis", 2);
+      if (enum_from_name(argv[++i], &params.line_reset) != Status::ok) {
+        fail("--line-reset wants thesis, lenser or never", 2);
       }
     } else if (same(a, "--try-malloc")) {
       try_malloc = true;
     } else if (same(a, "--watermark")) {
       measure_stack = true;
     } else {
-      fail("usage: turf_firmware [--stride N] [--line-reset never|lenser|thesis] [--watermark] [--try-malloc] < FRAME_PACK", 2);
+      fail("usage: turf_firmware [--stride N] [--line-reset thesis|lenser|never] [--watermark] [--try-malloc] < FRAME_PACK", 2);
     }
   }
   if (try_malloc) {
