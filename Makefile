@@ -54,7 +54,8 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 # Order-only prerequisite that installs what an arch needs (toolchain/setup).
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
-.PHONY: all test asan fuzz setup-fuzz check-core corpus size install uninstall bench cycles cycles-selftest demo experiments numerics-table plots pictures clean \
+.PHONY: all test check asan fuzz setup-fuzz check-core corpus size install uninstall bench cycles cycles-selftest demo experiments \
+  accuracy docs docs-check numerics-table plots pictures clean \
   setup-gtest setup-cross setup-bench setup-plots setup-host
 all: $(HOST_LIBS_host) build/host/turf
 
@@ -293,8 +294,7 @@ cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/c
 	@echo "== memory of the core on the target (make size)"
 	@$(SIZE_REPORT) 2>/dev/null
 
-numerics-table: build/host/turf build/mipsel/cycle_harness build/host/cyclecount
-	@$(call numerics_cycles,--format tsv) > build/numerics-cycles.tsv
+numerics-table: build/host/turf build/numerics-cycles.tsv
 	@build/host/turf numerics --markdown --cycles build/numerics-cycles.tsv
 
 # ------------------------------------------------------------ benchmarks
@@ -322,187 +322,75 @@ bench: build/host/turf_bench build/mipsel/turf_bench build/corpus.pack
 	@echo "== mipsel (qemu-user: host time of an emulation, only relative figures mean anything)"
 	@toolchain/qemu-run mipsel build/mipsel/turf_bench
 
-# ------------------------------------------------------------ figures
+# ------------------------------------------------------------ campaigns
+# The campaigns are scripts (tools/); their results, tables and figures go to
+# build/ (figures: build/figures). `make docs` copies the figures into
+# docs/figures and writes the docs' results tables from the results
+# (tools/docs-tables update); `make docs-check` fails when a table in the docs
+# no longer matches what the campaigns print. JOBS runs at once (default: one
+# a core); the results do not depend on it.
+JOBS ?= $(shell nproc)
 setup-plots:
 	@toolchain/setup plots
 
-# The thesis's error analysis (sec. 5.2) redrawn: docs/figures/fig5_*.png.
+# The thesis's error analysis (sec. 5.2) redrawn: build/figures/fig5_*.png.
 plots: build/host/turf | setup-plots
-	@mkdir -p build/plots docs/figures
-	build/host/turf error-analysis --out-dir build/plots
-	gnuplot -e "dir='build/plots'; out='docs/figures'" docs/plots/error_analysis.gp
-	@build/host/turf error-analysis --ten-percent
+	@tools/plots/error_analysis build/host/turf
 
-# Example frames of the synthetic camera (docs/synthetic_camera.md): the
-# thesis's experiment scenes, with noise as in the thesis's conditions.
-PICTURES := \
-  "line400 --pose -550,0,-150 --tilt -15 --pan 0 --roll 0 --posture forward2" \
-  "touch500 --pose -400,400,90 --tilt -5 --pan 0 --roll 0 --posture forward2 --no-lines" \
-  "table51_d100 --pose -550,0,180 --tilt -15 --pan 0 --roll 0 --posture forward2 --robot -795,185,90,red --robot -795,-115,90,blue" \
-  "robot500 --pose -800,0,0 --tilt 5 --pan 0 --roll 0 --posture forward2 --robot -287.5,0,180,blue" \
-  "game --pose 300,-200,150 --tilt -10 --pan 30 --roll 0 --posture turn1 --robot -200,100,-30,red --robot -350,-350,80,blue --ball -150,-100" \
-  "green_person --pose -300,300,90 --tilt 0 --pan 0 --roll 0 --posture turn1 --clutter 0 --green-person"
+# Example frames of the synthetic camera (docs/synthetic_camera.md).
 pictures: build/host/turf
-	@mkdir -p build/pictures docs/figures
-	@seed=0; for p in $(PICTURES); do set -- $$p; name=$$1; shift; seed=$$((seed + 1)); \
-	  build/host/turf render "$$@" --seed $$seed -o build/pictures/$$name.pam --png docs/figures/sim_$$name.png \
-	    >/dev/null || exit 1; \
-	  echo "docs/figures/sim_$$name.png"; done
+	@tools/pictures build/host/turf
 
-# ------------------------------------------------------------ accuracy
-# The thesis's wall/line experiments (docs/accuracy.md): Exp. 1 (line400),
-# Exp. 2 (touch) and Table 5.1 (table51) on both corpora (thesis-like noise
-# and clean) with both rule sets (the project's defaults and the thesis's);
-# tables and CSV files in build/accuracy, Exp. 2's plot in docs/figures.
-# The robot-distance experiment (robot_ahead, Fig. 5.8/5.9) on both corpora
-# with both foot rules, its plot and pictures, and on robot_ahead re-rendered
-# clean without the painted lines (docs/accuracy.md).
-.PHONY: accuracy
+# The thesis's experiments on the noisy and the clean corpus: walls and lines
+# (Exp. 1, Exp. 2, Table 5.1) with both rule sets, robot distances (Fig.
+# 5.8/5.9) with both foot rules; tables, CSV and JSON in build/accuracy, plots
+# and example frames in build/figures (docs/accuracy.md; about 1 min).
 ACCURACY_DIR := build/accuracy
-ACCURACY_EXPERIMENTS := exp1 exp2 table51
-# Frames docs/accuracy.md shows (NAME:FRAME[:turf lines options]), drawn by `turf lines --png`.
-ACCURACY_PICTURES := t51_none_gradient:table51_none_p-15_t-05 \
-  t51_none_thesis:table51_none_p-15_t-05:--polarity:thesis:--edge-pixel:boundary \
-  t51_d150_hidden:table51_d150_p-30_t-15 t51_d100_robot_edge:table51_d100_p-30_t-15 \
-  exp1_far_stretch:line400_t-10_p+55
-# Robot frames docs/accuracy.md shows (NAME:CORPUS:FRAME), drawn by `turf robots --png`.
-ROBOTS_PICTURES := robots_d0300_body_edge:corpus:robot_d0300_t+05_p+00 \
-  robots_d0900_halfway_line:corpus-clean:robot_d0900_t+05_p+00
-accuracy: build/host/turf build/corpus/index.json build/corpus-clean/index.json | setup-plots
-	@mkdir -p $(ACCURACY_DIR) docs/figures && rm -f $(ACCURACY_DIR)/exp1-common-views.txt
-	@for c in corpus corpus-clean; do for r in default thesis; do for e in $(ACCURACY_EXPERIMENTS); do \
-	  build/host/turf lines-experiment $$e --corpus build/$$c --rules $$r --markdown \
-	    --csv $(ACCURACY_DIR)/$$e-$$c-$$r.csv --observations $(ACCURACY_DIR)/$$e-$$c-$$r-observations.csv \
-	    > $(ACCURACY_DIR)/$$e-$$c-$$r.md || { cat $(ACCURACY_DIR)/$$e-$$c-$$r.md; exit 1; }; \
-	  echo "== turf lines-experiment $$e --corpus build/$$c --rules $$r --markdown"; \
-	  cat $(ACCURACY_DIR)/$$e-$$c-$$r.md; echo; done; done; done
-	@for e in exp1 exp2; do \
-	  build/host/turf lines-experiment $$e --corpus build/corpus --actual-camera --markdown \
-	    --observations $(ACCURACY_DIR)/$$e-corpus-default-actual-camera-observations.csv \
-	    > $(ACCURACY_DIR)/$$e-corpus-default-actual-camera.md || exit 1; \
-	  echo "== turf lines-experiment $$e --corpus build/corpus --actual-camera --markdown (diagnostic)"; \
-	  cat $(ACCURACY_DIR)/$$e-corpus-default-actual-camera.md; echo; done
-	@echo "== Exp. 1 on the views both rule sets see"
-	@for c in corpus corpus-clean; do awk -F, -v corpus=$$c -f docs/plots/accuracy_common_views.awk \
-	  $(ACCURACY_DIR)/exp1-$$c-default-observations.csv $(ACCURACY_DIR)/exp1-$$c-thesis-observations.csv \
-	  | tee -a $(ACCURACY_DIR)/exp1-common-views.txt; done
-	gnuplot -e "dir='$(ACCURACY_DIR)'; out='docs/figures'" docs/plots/accuracy_exp2.gp
-	@echo "docs/figures/accuracy_exp2.png"
-	@for p in $(ACCURACY_PICTURES); do set -- $${p//:/ }; \
-	  build/host/turf lines build/corpus/$$2.pam $${@:3} --png docs/figures/accuracy_$$1.png > /dev/null || exit 1; \
-	  echo "docs/figures/accuracy_$$1.png"; done
-	@for c in corpus corpus-clean; do for f in pixel edge; do \
-	  build/host/turf robots-experiment --corpus build/$$c --foot $$f --markdown \
-	    --csv $(ACCURACY_DIR)/robots-$$c-$$f.csv --observations $(ACCURACY_DIR)/robots-$$c-$$f-observations.csv \
-	    > $(ACCURACY_DIR)/robots-$$c-$$f.md || { cat $(ACCURACY_DIR)/robots-$$c-$$f.md; exit 1; }; \
-	  echo "== turf robots-experiment --corpus build/$$c --foot $$f --markdown"; \
-	  cat $(ACCURACY_DIR)/robots-$$c-$$f.md; echo; done; done
-	@for f in pixel edge; do \
-	  build/host/turf robots-experiment --corpus build/corpus --foot $$f --actual-camera --markdown \
-	    --observations $(ACCURACY_DIR)/robots-corpus-$$f-actual-camera-observations.csv \
-	    > $(ACCURACY_DIR)/robots-corpus-$$f-actual-camera.md || exit 1; \
-	  echo "== turf robots-experiment --corpus build/corpus --foot $$f --actual-camera --markdown (diagnostic)"; \
-	  cat $(ACCURACY_DIR)/robots-corpus-$$f-actual-camera.md; echo; done
-	gnuplot -e "dir='$(ACCURACY_DIR)'; out='docs/figures'" docs/plots/accuracy_robots.gp
-	@echo "docs/figures/accuracy_robots.png"
-	@for p in $(ROBOTS_PICTURES); do set -- $${p//:/ }; \
-	  build/host/turf robots build/$$2/$$3.pam --png docs/figures/accuracy_$$1.png > /dev/null || exit 1; \
-	  echo "docs/figures/accuracy_$$1.png"; done
-	@seed=$$(sed -E 's/.*"seed":([0-9]+).*/\1/' build/corpus/robot_d0300_t-25_p+00.json); \
-	  build/host/turf render --pose -800,0,0 --tilt -25 --pan 0 --roll 0 --posture forward2 \
-	    --robot -487.5,0,180,red --seed $$seed -o $(ACCURACY_DIR)/robot_d0300_t-25_p+00.pam \
-	    --png docs/figures/accuracy_robots_d0300_no_stickers.png > /dev/null || exit 1; \
-	  cmp -s $(ACCURACY_DIR)/robot_d0300_t-25_p+00.pam build/corpus/robot_d0300_t-25_p+00.pam || \
-	    { echo "the re-rendered robot_d0300_t-25_p+00 differs from the corpus's"; exit 1; }; \
-	  echo "docs/figures/accuracy_robots_d0300_no_stickers.png (corpus frame robot_d0300_t-25_p+00 re-rendered)"
-	@docs/plots/robots_no_lines.sh build/host/turf build/corpus-clean $(ACCURACY_DIR)/robots-no-lines
-	@for f in pixel edge; do \
-	  build/host/turf robots-experiment --corpus $(ACCURACY_DIR)/robots-no-lines --foot $$f --markdown \
-	    --csv $(ACCURACY_DIR)/robots-no-lines-$$f.csv > $(ACCURACY_DIR)/robots-no-lines-$$f.md || exit 1; \
-	  echo "== turf robots-experiment --corpus $(ACCURACY_DIR)/robots-no-lines --foot $$f --markdown" \
-	    "(diagnostic: robot_ahead clean, painted lines removed)"; \
-	  cat $(ACCURACY_DIR)/robots-no-lines-$$f.md; echo; done
+$(ACCURACY_DIR)/done: build/host/turf build/corpus/index.json build/corpus-clean/index.json tools/accuracy \
+    tools/tables tools/tables-accuracy.sh | setup-plots
+	@tools/accuracy build/host/turf $(ACCURACY_DIR) $(JOBS) > $(ACCURACY_DIR).log
+	@touch $@
+accuracy: $(ACCURACY_DIR)/done
+	@cat $(ACCURACY_DIR).log
+
+# The thesis's task experiments in closed loop (turf simulate: return,
+# avoid-lines, avoid-robots) in both observation modes, 10 and 500 runs, and
+# the figures and tables of docs/experiments.md (tools/experiments; about
+# 30 min on one core, 16 on two).
+EXPERIMENTS_DIR := build/experiments
+$(EXPERIMENTS_DIR)/done: build/host/turf tools/experiments tools/tables | setup-plots
+	@tools/experiments build/host/turf $(EXPERIMENTS_DIR) $(JOBS)
+	@touch $@
+experiments: $(EXPERIMENTS_DIR)/done
+
+# The results tables of the docs against the campaigns (accuracy, experiments,
+# the numerics table, the error analysis), and writing them.
+build/numerics-cycles.tsv: build/mipsel/cycle_harness build/host/cyclecount
+	@$(call numerics_cycles,--format tsv) > $@.tmp && mv $@.tmp $@
+DOCS_RESULTS := $(ACCURACY_DIR)/done $(EXPERIMENTS_DIR)/done build/numerics-cycles.tsv build/host/turf
+docs-check: $(DOCS_RESULTS)
+	@tools/docs-tables check
+docs: $(DOCS_RESULTS) plots pictures
+	@tools/docs-tables update
+	@for f in build/figures/*.png; do cmp -s $$f docs/figures/$${f##*/} || { cp $$f docs/figures/ && echo "docs/figures/$${f##*/}"; }; done
 
 # ------------------------------------------------------------ main job
-# What turf does so far: its integer numerics against libm, the thesis's
-# error analysis reproduced, a synthetic frame of the Table 5.1 scene, the
-# walls and lines of it and of an Exp. 1 frame, and the other robots of it and
-# of a robot 500 mm ahead.
+# What turf does, end to end (tools/demo): numerics, the error analysis,
+# synthetic frames with their walls, lines and robots, SRL over a walk, and
+# one closed-loop run in frames mode with its picture (build/demo).
 demo: build/host/turf
-	@echo "== integer numerics against libm (docs/numerics.md)"
-	@build/host/turf numerics
-	@echo "== thesis Fig. 5.1-5.3: where the errors stay within 10% of the distance (docs/geometry.md)"
-	@build/host/turf error-analysis --ten-percent
-	@echo "== a synthetic frame: the Table 5.1 scene, d = 100 mm (docs/synthetic_camera.md)"
-	@mkdir -p build/demo
-	@build/host/turf render --pose -550,0,180 --tilt -15 --pan 0 --roll 0 --posture forward2 \
-	  --robot -795,185,90,red --robot -795,-115,90,blue --seed 1 -o build/demo/table51.pam --png build/demo/table51.png
-	@echo "   picture: build/demo/table51.png; the image point at the centre of the frame is on the field at:"
-	@build/host/turf ground --tilt -15 --pan 0 --roll 0 --posture forward2 43.5 29.5
-	@echo "== walls and lines of that frame, and their (lambda, zeta) from the robot (docs/lines.md)"
-	@build/host/turf lines build/demo/table51.pam --png build/demo/table51_lines.png
-	@echo "== thesis exp. 1: penalty line 1 at lambda = 400 mm, zeta = -30 deg (tilt -15, pan 0)"
-	@build/host/turf render --pose -550,0,-150 --tilt -15 --pan 0 --roll 0 --posture forward2 --seed 2 \
-	  -o build/demo/line400.pam >/dev/null
-	@build/host/turf lines build/demo/line400.pam --png build/demo/line400_lines.png
-	@echo "   pictures (points: left cyan, right magenta; segments: lines red, walls blue, unknown yellow):"
-	@echo "   build/demo/table51_lines.png build/demo/line400_lines.png"
-	@echo "== the other robots of the Table 5.1 frame, and of a robot 500 mm ahead (docs/robots.md)"
-	@build/host/turf robots build/demo/table51.pam --png build/demo/table51_robots.png
-	@build/host/turf render --pose -800,0,0 --tilt 5 --pan 0 --roll 0 --posture forward2 \
-	  --robot -287.5,0,180,blue --seed 3 -o build/demo/robot500.pam >/dev/null
-	@build/host/turf robots build/demo/robot500.pam --png build/demo/robot500_robots.png
-	@echo "   pictures (centre white, start line yellow, searches green/grey, foot red):"
-	@echo "   build/demo/table51_robots.png build/demo/robot500_robots.png"
-	@echo "== Sensor Resetting Localization, 400 particles, over a 15-step walk with exact wall, line and"
-	@echo "   landmark readings (docs/examples/walk.jsonl; docs/localization.md); the true end pose is"
-	@echo "   x 391.8 mm, y 119.1 mm, theta 45.0 deg"
-	@build/host/turf localize docs/examples/walk.jsonl
-	@echo "== the closed loop (docs/experiments.md): walk back from (-950, 0, 90) to one's own penalty line"
-	@echo "   (x = 950) past a standing robot; frames rendered at the true pose, walls/lines and robots by"
-	@echo "   the core, SRL on the walls/lines (thesis sec. 6.3, Table 6.3)"
-	@build/host/turf simulate return --condition lines --observe frames --runs 1 --seed 1 -o build/demo/return \
-	  > build/demo/return.json
-	@cat build/demo/return/table.md
-	@echo "   the run as JSON: build/demo/return.json; the field (true path black, estimate red, particle"
-	@echo "   clouds blue, walls/lines seen yellow): build/demo/return/field.png"
+	@tools/demo build/host/turf
 
-# The thesis's task experiments (docs/experiments.md): every table and plot,
-# in both observation modes (about 45 min on 2 cores with -j2).
-EXPERIMENTS_DIR := build/experiments
-RETURN_CONDITIONS := dead-reckoning landmarks lines both
-# $(call return_run,CONDITION,OBSERVE,RUNS[,EXTRA]): one `turf simulate return` into its directory.
-return_dir = $(EXPERIMENTS_DIR)/return-$(1)-$(2)-$(3)$(if $(4),-$(4))
-define return_rule
-$(call return_dir,$(1),$(2),$(3),$(5))/results.json: build/host/turf | setup-plots
-	@mkdir -p $$(@D)
-	build/host/turf simulate return --condition $(1) --observe $(2) --runs $(3) --quiet $(4) -o $$(@D) > /dev/null
-EXPERIMENT_RESULTS += $(call return_dir,$(1),$(2),$(3),$(5))/results.json
-endef
-$(foreach c,$(RETURN_CONDITIONS),$(foreach m,model frames,$(foreach n,10 500,$(eval $(call return_rule,$(c),$(m),$(n))))))
-# Line confusion (Table 6.3's two runs about 1 m off): the thesis's filter and simulator beside the remedies.
-$(eval $(call return_rule,lines,model,500,--kinds unknown --line-reset thesis,thesis))
-$(eval $(call return_rule,lines,model,500,--kinds unknown --line-reset lenser,unknown-lenser))
-$(eval $(call return_rule,lines,model,500,--line-reset thesis,known-thesis))
-$(eval $(call return_rule,lines,model,500,--kinds unknown --line-reset never,unknown-never))
-$(eval $(call return_rule,lines,model,500,--line-reset lenser,known-lenser))
-$(eval $(call return_rule,lines,model,500,--line-reset lenser --line-gate 200,known-lenser-gate200))
-$(eval $(call return_rule,lines,model,500,--line-gate 200,gate200))
-define avoid_rule
-$(EXPERIMENTS_DIR)/$(1)-$(2)/results.json: build/host/turf
-	@mkdir -p $$(@D)
-	build/host/turf simulate $(1) --observe $(2) --quiet $(3) -o $$(@D) > /dev/null
-EXPERIMENT_RESULTS += $(EXPERIMENTS_DIR)/$(1)-$(2)/results.json
-endef
-$(eval $(call avoid_rule,avoid-lines,model,))
-$(eval $(call avoid_rule,avoid-lines,frames,))
-$(eval $(call avoid_rule,avoid-robots,model,--minutes 240))
-$(eval $(call avoid_rule,avoid-robots,frames,))
-
-experiments: $(EXPERIMENT_RESULTS) | setup-plots
-	@for m in model frames; do gnuplot -e "dir='$(EXPERIMENTS_DIR)'; observe='$$m'; out='docs/figures'" \
-	  docs/plots/return_histogram.gp || exit 1; done
-	@docs/plots/experiments_tables.sh $(EXPERIMENTS_DIR)
+# ------------------------------------------------------------ quick loop
+# For whoever works here, a few minutes: the host suite, the CLI's contract,
+# and a qemu subset (the camera, the frame format and the golden digests on
+# mipsel), before the full `make test`.
+QUICK_QEMU_FILTER := CameraGeometry.*:FrameFormat.*:Golden.*:Names.*
+check: build/host/turf build/host/turf_tests build/mipsel/turf_tests build/corpus/index.json \
+    build/corpus-clean/index.json
+	@tests/cli/run build/host/turf | grep -v ': PASS$$' || true
+	@build/host/turf_tests --gtest_brief=1
+	@toolchain/qemu-run mipsel build/mipsel/turf_tests --gtest_brief=1 --gtest_filter='$(QUICK_QEMU_FILTER)'
 
 clean:
 	rm -rf build

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# docs/plots/robots_no_lines.sh TURF CLEAN_CORPUS OUT: the robot_ahead frames
+# tools/plots/robots_no_lines.sh TURF CLEAN_CORPUS OUT: the robot_ahead frames
 # of the clean corpus rendered again without the painted lines (`turf render
 # --no-lines`, each with its corpus frame's seed and the scene of
 # src/sim/corpus.cpp: observer (-800, 0, 0), posture forward2, roll 0, the
@@ -18,11 +18,12 @@ for d in 100 200 300 400 500 600 700 800 900 1000; do
   for t in -35 -25 -15 -5 5 15; do
     for p in -30 -20 -10 0 10 20 30; do
       name=$(printf 'robot_d%04d_t%+03d_p%+03d' "$d" "$t" "$p")
-      seed=$(sed -E 's/.*"seed":([0-9]+).*/\1/' "$corpus/$name.json")
+      seed=$(jq .seed "$corpus/$name.json")
       "$turf" render --pose -800,0,0 --tilt "$t" --pan "$p" --roll 0 --posture forward2 \
         --robot "$x,0,180,$team" --clean --no-lines --seed "$seed" -o "$out/$name.pam" > /dev/null
       params="{\"tilt_deg\":$t,\"pan_deg\":$p,\"distance_mm\":$d}"
-      sed -i -E "s/\}\$/,\"scenario\":\"robot_ahead\",\"params\":$params}/" "$out/$name.json"
+      jq -c --argjson p "$params" '. + {scenario: "robot_ahead", params: $p}' "$out/$name.json" > "$out/$name.tmp"
+      mv "$out/$name.tmp" "$out/$name.json"
       frames+="{\"name\":\"$name\",\"scenario\":\"robot_ahead\",\"params\":$params},"
     done
   done

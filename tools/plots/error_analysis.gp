@@ -1,6 +1,6 @@
 # The thesis's error analysis (sec. 5.2, Fig. 5.1-5.3), redrawn from the CSV
 # files of `turf error-analysis --out-dir DIR`. Run by `make plots`:
-#   gnuplot -e "dir='build/plots'; out='docs/figures'" docs/plots/error_analysis.gp
+#   gnuplot -e "dir='build/plots'; out='build/figures'" tools/plots/error_analysis.gp
 set datafile separator ","
 set terminal pngcairo size 900,560 font "DejaVu Sans,11"
 set grid

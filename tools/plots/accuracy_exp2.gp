@@ -2,7 +2,7 @@
 # from the CSV files of `turf lines-experiment exp2 --csv FILE`, with the
 # thesis's noise regressions (4.3.12)-(4.3.13) beside our measured sd.
 # Run by `make accuracy`:
-#   gnuplot -e "dir='build/accuracy'; out='docs/figures'" docs/plots/accuracy_exp2.gp
+#   gnuplot -e "dir='build/accuracy'; out='build/figures'" tools/plots/accuracy_exp2.gp
 # Columns: 1 distance_mm, 7 lambda_error_mean, 8 lambda_sd, 12 zeta_error_mean,
 # 13 zeta_sd, 20 nearest_lambda_error_sd, 22 nearest_zeta_error_sd.
 set datafile separator ","

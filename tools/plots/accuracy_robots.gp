@@ -2,7 +2,7 @@
 # of the measured distance against the true one) from the CSV files of
 # `turf robots-experiment --csv FILE`, both foot rules, both corpora.
 # Run by `make accuracy`:
-#   gnuplot -e "dir='build/accuracy'; out='docs/figures'" docs/plots/accuracy_robots.gp
+#   gnuplot -e "dir='build/accuracy'; out='build/figures'" tools/plots/accuracy_robots.gp
 # Columns: 1 distance_mm, 9 truth_mean (|contact_robot_mm| of the views with
 # the robot found), 10 measured_mean, 11 measured_sd, 12 error_mean, 13 error_sd.
 set datafile separator ","

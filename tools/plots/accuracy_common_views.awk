@@ -3,7 +3,7 @@
 # default rules, then the thesis's rules, and prints, per rule set, the
 # line-centre error and zeta of the segments matched to penalty line 1 (j 9)
 # in the views where both found it. Run by `make accuracy`:
-#   awk -F, -v corpus=NAME -f docs/plots/accuracy_common_views.awk DEFAULT.csv THESIS.csv
+#   awk -F, -v corpus=NAME -f tools/plots/accuracy_common_views.awk DEFAULT.csv THESIS.csv
 # Columns: 1 frame, 7 matched, 8 j, 14 zeta_error_deg, 16 centre_error_mm.
 FNR == 1 { f++; next }
 $7 == 1 && $8 == 9 { seen[f, $1] = 1; n[f]++; frame[f, n[f]] = $1; e[f, n[f]] = $16; z[f, n[f]] = $14 }

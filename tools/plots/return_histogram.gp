@@ -1,7 +1,7 @@
 # Thesis Fig. 5.20 for `turf simulate return`: the final true x of 500 runs
 # under each condition, in 50 mm bins, from DIR/return-CONDITION-OBSERVE-500/final_x.csv.
 # Run by `make experiments`:
-#   gnuplot -e "dir='build/experiments'; observe='model'; out='docs/figures'" docs/plots/return_histogram.gp
+#   gnuplot -e "dir='build/experiments'; observe='model'; out='build/figures'" tools/plots/return_histogram.gp
 set datafile separator ","
 set terminal pngcairo size 1000,520 font "DejaVu Sans,11" noenhanced
 set output out."/return_histogram_".observe.".png"
