@@ -1,24 +1,27 @@
-# turf: one Makefile for everything (GNU make). See README.md.
+# turf: the build graph (GNU make). See README.md; docs/layout.md says what
+# each folder holds.
 #
-#   make               host build: libturf.a (core), libturf_ref.a (reference),
-#                      libturf_sim.a (synthetic camera), the turf CLI
-#   make test          check-core, the cycle counter's self-test, the CLI's contract, the
-#                      target program, install + pkg-config, the memory report, then
-#                      GoogleTest on the host and under qemu-user for mipsel and mips;
-#                      ends "N passed, M failed"
+#   make               host build: the core, the reference, host I/O, the simulator,
+#                      the experiments (libturf*.a) and the turf CLI
+#   make check         the quick loop: sizes, the CLI's contract, the host suite, a qemu subset
+#   make test          everything: purity, the cycle counter's self-test, sizes, the CLI's
+#                      contract, the target program, install + pkg-config, the memory report,
+#                      the fuzz targets, then GoogleTest on the host, under qemu-user for
+#                      mipsel and mips, and under the sanitizers; ends "N passed, M failed"
 #   make check-core    core purity: no heap, libm, libgcc helpers, FPU, constructors, globals
 #   make bench         Google Benchmark on the host and, under qemu, for mipsel
 #   make cycles        the cycle counter's self-test and the VR4300 cycle report
 #   make size          the core's memory on the target against its budgets
 #   make install PREFIX=DIR [TARGET=host|mipsel|mips], make uninstall (same variables)
-#   make demo          the main job: numerics, the thesis's error analysis, a synthetic frame
+#   make demo          the main job (tools/demo)
+#   make accuracy, make experiments, make plots, make pictures
+#                      the campaigns (tools/), results and figures in build/
+#   make docs-check    the docs' results tables against the campaigns; make docs writes them
 #   make numerics-table  the markdown table of docs/numerics.md (errors and cycles)
-#   make plots         the figures of docs/geometry.md (thesis Fig. 5.1-5.3)
-#   make pictures      the example frames of docs/synthetic_camera.md
 #
-# Out-of-tree builds in build/host, build/mipsel, build/mips; incremental
-# (dependency files from -MMD). Cross tools are installed on first use by
-# toolchain/setup.
+# Out-of-tree builds in build/host, build/mipsel, build/mips, build/asan,
+# build/fuzz; incremental (dependency files from -MMD). What a target needs
+# is installed on first use by toolchain/setup.
 
 .DEFAULT_GOAL := all
 SHELL := /bin/bash
@@ -217,6 +220,7 @@ test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftes
     $(FIRMWARES) build/corpus.pack $(FUZZ_PROGRAMS)
 	@$(CHECK_CORE)
 	@$(CYCLES_SELFTEST)
+	@set -o pipefail; tools/check-sizes | sed 's/^/sizes: /'
 	@tests/cli/run build/host/turf
 	@tests/target/run build/corpus.pack $(FIRMWARES) build/mipsel/src/core
 	@tests/install/run build/corpus/table51_d100_p+00_t-15.pam
@@ -388,7 +392,8 @@ demo: build/host/turf
 QUICK_QEMU_FILTER := CameraGeometry.*:FrameFormat.*:Golden.*:Names.*
 check: build/host/turf build/host/turf_tests build/mipsel/turf_tests build/corpus/index.json \
     build/corpus-clean/index.json
-	@tests/cli/run build/host/turf | grep -v ': PASS$$' || true
+	@tools/check-sizes
+	@tests/cli/run build/host/turf | grep -v ': PASS$$'; test $${PIPESTATUS[0]} -eq 0
 	@build/host/turf_tests --gtest_brief=1
 	@toolchain/qemu-run mipsel build/mipsel/turf_tests --gtest_brief=1 --gtest_filter='$(QUICK_QEMU_FILTER)'
 

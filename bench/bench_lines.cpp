@@ -112,13 +112,11 @@ void BM_lines_extract_lines(benchmark::State& state) {
   if (!start(state, c)) return;
   auto workspace = std::make_unique<LineWorkspace>();
   auto result = std::make_unique<LineResult>();
-  for (auto _ : state) {
-    for (const auto& f : c.frames) {
-      benchmark::DoNotOptimize(
-          extract_lines(f->frame, f->transform, f->model, kDefaultLineParams, workspace.get(), result.get()));
-      benchmark::DoNotOptimize(result->count);
-    }
-  }
+  bench::time_frames(state, c, [&](const CorpusFrame& f) {
+    benchmark::DoNotOptimize(extract_lines(f.frame, f.transform, f.model, kDefaultLineParams, workspace.get(),
+                                           result.get()));
+    benchmark::DoNotOptimize(result->count);
+  });
   finish(state, c);
 }
 BENCHMARK(BM_lines_extract_lines);

@@ -187,13 +187,11 @@ void BM_robots_extract_robots(benchmark::State& state) {
   if (!start(state, c)) return;
   auto workspace = std::make_unique<RobotWorkspace>();
   auto result = std::make_unique<RobotResult>();
-  for (auto _ : state) {
-    for (const auto& f : c.frames) {
-      benchmark::DoNotOptimize(
-          extract_robots(f->frame, f->transform, f->model, kDefaultFootRule, workspace.get(), result.get()));
-      benchmark::DoNotOptimize(result->count);
-    }
-  }
+  bench::time_frames(state, c, [&](const CorpusFrame& f) {
+    benchmark::DoNotOptimize(extract_robots(f.frame, f.transform, f.model, kDefaultFootRule, workspace.get(),
+                                            result.get()));
+    benchmark::DoNotOptimize(result->count);
+  });
   finish(state, c);
 }
 BENCHMARK(BM_robots_extract_robots);

@@ -13,6 +13,14 @@ inline bool corpus_ready(benchmark::State& state, bool loaded) {
   return loaded;
 }
 
+// Times one step over every frame of a corpus: step(frame) each iteration.
+template <typename Corpus, typename Step>
+void time_frames(benchmark::State& state, const Corpus& corpus, Step step) {
+  for (auto _ : state) {
+    for (const auto& frame : corpus.frames) step(*frame);
+  }
+}
+
 }  // namespace bench
 }  // namespace turf
 

@@ -33,10 +33,9 @@ pool_run() {
       next=$((next + 1))
     done
     pool_progress
-    local pid=
-    wait -n -p pid
-    local status=$?
-    [ $status -eq 0 ] || failed+=("${names[${running[$pid]}]}")
+    local pid= status=0
+    wait -n -p pid || status=$?  # (the caller may run under set -e)
+    [ "$status" -eq 0 ] || failed+=("${names[${running[$pid]}]}")
     unset "running[$pid]"
     done=$((done + 1))
   done

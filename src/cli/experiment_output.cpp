@@ -14,6 +14,12 @@ void add_experiment_output_options(CLI::App* app, ExperimentOutputOptions* o, co
   app->add_flag("--markdown", o->markdown, "the summary as markdown tables instead of JSON");
 }
 
+void add_camera_source_flag(CLI::App* app, eval::CameraSource* source) {
+  app->add_flag_callback(
+      "--actual-camera", [source] { *source = eval::CameraSource::actual; },
+      "a diagnostic: the side file's truth.camera (the actual head angles and legs) instead of the robot's reading");
+}
+
 int emit(const ExperimentOutputOptions& o, const ExperimentOutputs& out) {
   std::string why;
   if (!o.observations.empty() && !host::write_file(o.observations, out.observations(), &why)) {

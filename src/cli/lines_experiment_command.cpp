@@ -11,19 +11,7 @@ namespace {
 struct LinesExperimentCommand {
   eval::LinesExperimentOptions run;
   ExperimentOutputOptions output;
-  bool actual_camera = false;
 };
-
-int run(LinesExperimentCommand o) {
-  o.run.camera = o.actual_camera ? eval::CameraSource::actual : eval::CameraSource::reading;
-  eval::LinesExperiment e;
-  eval::Failure f;
-  if (!eval::run_lines_experiment(o.run, &e, &f)) return fail(f);
-  return emit(o.output, {[&e] { return eval::lines_experiment_json(e); },
-                         [&e] { return eval::lines_experiment_markdown(e); },
-                         [&e] { return eval::lines_experiment_csv(e); },
-                         [&e] { return eval::lines_observations_csv(e); }});
-}
 
 std::string experiments_help() {
   std::string out;
@@ -47,9 +35,7 @@ void add_lines_experiment_command(CLI::App* app, int* exit_status) {
       ->check(CLI::IsMember({"default", "thesis"}));
   add_experiment_output_options(app, &o->output, "the summary as CSV (exp2: one row per distance; table51: per d)",
                                 "every kept segment as CSV (frame, match, errors)");
-  app->add_flag("--actual-camera", o->actual_camera,
-                "a diagnostic: the side file's truth.camera (the actual head angles and legs) instead of the "
-                "robot's reading");
+  add_camera_source_flag(app, &o->run.camera);
   app->footer(
       "Every frame goes through extract_lines with the side file's camera state (the\n"
       "robot's reading). Kept: segments with reliability >= 10 and a usable\n"
@@ -64,7 +50,11 @@ void add_lines_experiment_command(CLI::App* app, int* exit_status) {
       "near edge or a wall's base and false for a far edge. Seen: a view with a\n"
       "segment matched to the line; visible: a view where some edge of it has\n"
       "visible_px >= 10 (the truth's occlusion-aware length).");
-  app->callback([o, exit_status] { *exit_status = run(*o); });
+  app->callback([o, exit_status] {
+    *exit_status = run_and_emit(o->run, o->output, eval::run_lines_experiment, eval::lines_experiment_json,
+                                eval::lines_experiment_markdown, eval::lines_experiment_csv,
+                                eval::lines_observations_csv);
+  });
 }
 
 }  // namespace cli

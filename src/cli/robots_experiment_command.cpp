@@ -11,19 +11,7 @@ namespace {
 struct RobotsExperimentCommand {
   eval::RobotsExperimentOptions run;
   ExperimentOutputOptions output;
-  bool actual_camera = false;
 };
-
-int run(RobotsExperimentCommand o) {
-  o.run.camera = o.actual_camera ? eval::CameraSource::actual : eval::CameraSource::reading;
-  eval::RobotsExperiment e;
-  eval::Failure f;
-  if (!eval::run_robots_experiment(o.run, &e, &f)) return fail(f);
-  return emit(o.output, {[&e] { return eval::robots_experiment_json(e); },
-                         [&e] { return eval::robots_experiment_markdown(e); },
-                         [&e] { return eval::robots_experiment_csv(e); },
-                         [&e] { return eval::robots_observations_csv(e); }});
-}
 
 }  // namespace
 
@@ -41,9 +29,7 @@ void add_robots_experiment_command(CLI::App* app, int* exit_status) {
              "thesis), or where the carpet begins (docs/robots.md)");
   add_experiment_output_options(app, &o->output, "the summary as CSV, one row per distance",
                                 "every view as CSV (the truth, the matched robot, its errors)");
-  app->add_flag("--actual-camera", o->actual_camera,
-                "a diagnostic: the side file's truth.camera (the actual head angles and legs) instead of the "
-                "robot's reading");
+  add_camera_source_flag(app, &o->run.camera);
   app->footer(
       "Every frame goes through extract_robots with the side file's camera state\n"
       "(the robot's reading). The truth distance is |contact_robot_mm| of the side\n"
@@ -55,7 +41,11 @@ void add_robots_experiment_command(CLI::App* app, int* exit_status) {
       "The goal (issue): within 10% from 200 to 1000 mm in >= 95% of the views with\n"
       "the contact in the image (contact_px not null); also given: the share among\n"
       "the views where the robot was found at all.");
-  app->callback([o, exit_status] { *exit_status = run(*o); });
+  app->callback([o, exit_status] {
+    *exit_status = run_and_emit(o->run, o->output, eval::run_robots_experiment, eval::robots_experiment_json,
+                                eval::robots_experiment_markdown, eval::robots_experiment_csv,
+                                eval::robots_observations_csv);
+  });
 }
 
 }  // namespace cli
