@@ -184,9 +184,10 @@ $(patsubst %.cpp,build/fuzz/%.o,$(wildcard tests/fuzz/*.cpp)): | setup-host
 setup-host:
 	@toolchain/setup host
 
-build/host/cyclecount: toolchain/cyclecount.cpp
+CYCLECOUNT_SRC := toolchain/cyclecount.cpp toolchain/cyclecount_program.cpp toolchain/cyclecount_trace.cpp
+build/host/cyclecount: $(CYCLECOUNT_SRC) toolchain/cyclecount.hpp
 	@mkdir -p $(@D)
-	$(CXX_host) $(CXXSTD) -O2 $(WARNINGS) -o $@ $<
+	$(CXX_host) $(CXXSTD) -O2 $(WARNINGS) -o $@ $(CYCLECOUNT_SRC)
 
 # ------------------------------------------------------------ corpus
 # The scenario corpus (docs/synthetic_camera.md), rendered once by the host
@@ -239,7 +240,8 @@ build/mipsel/selftest/cycles_selftest: toolchain/selftest/loops.S toolchain/self
 cycles-selftest: build/mipsel/selftest/cycles_selftest build/host/cyclecount
 	@$(CYCLES_SELFTEST)
 
-build/mipsel/cycle_harness: build/mipsel/bench/cycle_harness.o build/mipsel/libturf_ref.a build/mipsel/libturf.a
+CYCLE_HARNESS_SRC := bench/cycle_harness.cpp bench/cycle_harness_frames.cpp bench/cycle_harness_srl.cpp
+build/mipsel/cycle_harness: $(call objs,mipsel,$(CYCLE_HARNESS_SRC)) build/mipsel/libturf_ref.a build/mipsel/libturf.a
 	$(CXX_mipsel) $(TARGET_FLAGS_mipsel) -o $@ $^ $(LDFLAGS_mipsel)
 
 # The corpus packed for the cycles and benchmarks of the wall/line and robot
@@ -249,7 +251,7 @@ build/host/pack_frames: build/host/bench/pack_frames.o $(HOST_LIBS_host)
 	$(CXX_host) -o $@ $^ -pthread
 build/corpus.pack: build/host/pack_frames build/corpus/index.json
 	build/host/pack_frames build/corpus $@
--include build/mipsel/bench/cycle_harness.d build/host/bench/pack_frames.d
+-include $(patsubst %.o,%.d,$(call objs,mipsel,$(CYCLE_HARNESS_SRC))) build/host/bench/pack_frames.d
 
 # FUNCTION:STRIDE: each numerics function over its test grid (isqrt32's has
 # 1.5 M points: every 8th is enough for a median of a near-constant cost).

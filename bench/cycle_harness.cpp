@@ -41,24 +41,22 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "frame_pack.hpp"
-#include "srl_states.hpp"
-#include "reference/lines.hpp"
+#include "cycle_harness.hpp"
 #include "reference/numerics_grid.hpp"
 #include "turf/camera.hpp"
-#include "core/localization/likelihood_kernel.hpp"
-#include "core/localization/line_kernel.hpp"
-#include "turf/lines.hpp"
-#include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "turf/tables.hpp"
-#include "turf/robots.hpp"
+
+namespace turf {
+namespace bench {
+volatile std::int32_t g_sink;
+}  // namespace bench
+}  // namespace turf
 
 namespace {
 
-volatile std::int32_t g_sink;  // keeps the results alive
-
 using namespace turf;
+using bench::g_sink;
 
 // What `num / den` on 64-bit operands compiles to on the target: a call of
 // libgcc's __udivdi3 (the baseline udiv64_32 replaces).
@@ -94,298 +92,6 @@ void run_geometry(const char* name) {
       }
     }
   }
-}
-
-// The wall/line step over a frame pack (see the top of this file).
-int run_lines(const char* mode, const char* pack_path, std::uint32_t stride) {
-  const bool core = std::strcmp(mode, "lines") == 0, points = std::strcmp(mode, "lines_points") == 0;
-  const bool table = std::strcmp(mode, "ref_table") == 0, libm = std::strcmp(mode, "ref_libm") == 0;
-  if (!core && !points && !table && !libm) return -1;
-  static bench::FramePack pack;
-  if (!pack.open(pack_path)) return 1;
-  static bench::PackedFrame f;
-  static LineWorkspace workspace;
-  static LineResult result;
-  for (std::uint32_t i = 0; i < pack.count(); i += stride) {
-    if (!pack.read(i, &f)) {
-      std::fprintf(stderr, "cycle_harness: %s: cannot read frame %u\n", pack_path, i);
-      return 1;
-    }
-    const HeadAngles head = f.head();
-    if (core || points) {
-      CameraModel model{};
-      CameraTransform transform{};
-      if (make_camera_model(kErs1100Camera, f.kind, &model) != Status::ok ||
-          camera_transform(kErs1100, head, f.legs, &transform) != Status::ok) {
-        std::fprintf(stderr, "cycle_harness: frame %u: no camera transform\n", i);
-        return 1;
-      }
-      g_sink = static_cast<std::int32_t>(
-                   extract_lines(f.frame, transform, model, kDefaultLineParams, &workspace, &result)) +
-               result.count;
-      if (points) std::printf("%u %d %d %d\n", i, result.edge_points, result.edge_points_dropped, result.count);
-    } else {
-      ref::Transform transform{};
-      if (ref::camera_transform(kErs1100, head, f.legs, &transform) != Status::ok) {
-        std::fprintf(stderr, "cycle_harness: frame %u: no camera transform\n", i);
-        return 1;
-      }
-      const ref::LinesD d = ref::extract_lines(f.frame, transform, kErs1100Camera, f.kind, kDefaultLineParams,
-                                               table ? ref::Flavour::reference : ref::Flavour::ideal);
-      g_sink = static_cast<std::int32_t>(d.points.size() + d.segments.size());
-    }
-  }
-  return 0;
-}
-
-// The robot step over a frame pack (see the top of this file). `list` (null:
-// every `stride`-th frame) names a file of frame indices.
-int run_robots(const char* mode, const char* pack_path, std::uint32_t stride, const char* list) {
-  const bool count = std::strcmp(mode, "robots_count") == 0;
-  if (!count && std::strcmp(mode, "robots") != 0) return -1;
-  static bench::FramePack pack;
-  if (!pack.open(pack_path)) return 1;
-  std::FILE* indices = nullptr;
-  if (list != nullptr && (indices = std::fopen(list, "r")) == nullptr) {
-    std::fprintf(stderr, "cycle_harness: cannot open %s\n", list);
-    return 1;
-  }
-  static bench::PackedFrame f;
-  static RobotWorkspace workspace;
-  static RobotResult result;
-  int status = 0;
-  for (std::uint32_t next = 0;; next += stride) {
-    std::uint32_t i = next;
-    if (indices != nullptr) {
-      unsigned long v = 0;
-      const int got = std::fscanf(indices, "%lu", &v);
-      if (got == EOF) break;
-      if (got != 1 || v >= pack.count()) {
-        std::fprintf(stderr, "cycle_harness: %s: not a frame index of %s\n", list, pack_path);
-        status = 1;
-        break;
-      }
-      i = static_cast<std::uint32_t>(v);
-    } else if (i >= pack.count()) {
-      break;
-    }
-    CameraModel model{};
-    CameraTransform transform{};
-    if (!pack.read(i, &f) || make_camera_model(kErs1100Camera, f.kind, &model) != Status::ok ||
-        camera_transform(kErs1100, f.head(), f.legs, &transform) != Status::ok) {
-      std::fprintf(stderr, "cycle_harness: %s: frame %u unreadable or without a camera transform\n", pack_path, i);
-      status = 1;
-      break;
-    }
-    g_sink = static_cast<std::int32_t>(
-                 extract_robots(f.frame, transform, model, kDefaultFootRule, &workspace, &result)) +
-             result.count;
-    if (count) std::printf("%u %d %d\n", i, result.count, result.tilt == Status::ok ? result.count : 0);
-  }
-  if (indices != nullptr) std::fclose(indices);
-  return status;
-}
-
-// ------------------------------------------------------------------ SRL
-
-using bench::kSrlPoses;
-using bench::kSrlPoseCount;
-using bench::kSrlScenarios;
-using bench::kSrlStateCount;
-using bench::kSrlOdometry;
-using bench::SrlPose;
-using bench::SrlState;
-using bench::srl_walk;
-using bench::srl_line_reading;
-using bench::srl_landmark_reading;
-
-int srl_build_states(SrlState* states) {
-  static FilterWorkspace workspace;
-  for (int k = 0; k < kSrlStateCount; ++k) {
-    if (!bench::srl_build_state(k, &states[k], &workspace)) {
-      std::fprintf(stderr, "cycle_harness: srl state %d: a step failed\n", k);
-      return 1;
-    }
-  }
-  return 0;
-}
-
-// How the line kernel's tests sort a reading's (particle, candidate) pairs:
-// within the lambda reach of lambda_j's table interval, within both reaches
-// (the Gaussian's sigmas interpolated), and with an exponent below 16 (exp
-// evaluated). The kernel's own tests, repeated (line_kernel.hpp).
-struct SrlReachCounts {
-  std::int32_t in_lambda, in_both, exps;
-};
-SrlReachCounts srl_reach_counts(const LineReading& r, const ParticleFilter& f) {
-  SrlReachCounts n{0, 0, 0};
-  line_kernel::LineContext c{};
-  if (!line_kernel::make_context(r, &c)) return n;
-  for (const Particle& particle : f.particles) {
-    const line_kernel::Projections p = line_kernel::project(particle.pose.x, particle.pose.y);
-    const Angle zeta_plus_theta = c.zeta + particle.pose.theta;
-    for (int j = c.first; j < c.first + c.count; ++j) {
-      const SrlLine& line = kSrlLines.line[j];
-      const mm_q4 s = line.rho - p.u[line.direction];
-      const mm_q4 lambda_j = s < 0 ? -s : s;
-      const std::uint32_t k = static_cast<std::uint32_t>(lambda_j) >> kLineNoiseStepShift;
-      const LineReach& reach = kLineReach.r[k < kLineNoiseSteps ? k : kLineNoiseSteps];
-      const std::uint32_t dlambda = abs_u32(c.lambda - lambda_j);
-      if (dlambda >= reach.lambda_q4) continue;
-      ++n.in_lambda;
-      const Angle foot = s >= 0 ? line.foot_if_below : line.foot_if_above;
-      const std::uint32_t dzeta = abs_u32((zeta_plus_theta - foot).signed_bam() >> 12);
-      if (dzeta >= reach.zeta) continue;
-      ++n.in_both;
-      const LineNoise noise = likelihood::line_noise_at(lambda_j);
-      std::uint32_t a = 0, b = 0;
-      if (likelihood::t_squared(dlambda, noise.inv_lambda_q30, &a) &&
-          likelihood::t_squared(dzeta, noise.inv_zeta_q30, &b) && a + b < likelihood::kELimitQ16) {
-        ++n.exps;
-      }
-    }
-  }
-  return n;
-}
-
-const char* srl_kind_name(LineKind kind) {
-  return kind == LineKind::wall ? "wall" : kind == LineKind::line ? "line" : "unknown";
-}
-
-// One list line (srl_list): phase function scenario state pose kind lambda_mm
-// zeta_deg candidates in_lambda in_both exps nonzero replaced resampled ("-":
-// not applicable; resampled: 1 when the step re-placed, as srl_step decides).
-void srl_print(const char* phase, const char* function, const SrlState& s, int k, const char* kind, double lambda_mm,
-               double zeta_deg, int candidates, const SrlReachCounts* n, int nonzero, int replaced,
-               int resampled = -1) {
-  std::printf("%s %s %s %d %s %s", phase, function, kSrlScenarios[s.scenario], k, kSrlPoses[s.pose].name, kind);
-  if (lambda_mm >= 0) {
-    std::printf(" %.1f %.1f", lambda_mm, zeta_deg);
-  } else {
-    std::printf(" - -");
-  }
-  if (n != nullptr) {
-    std::printf(" %d %d %d %d", candidates, n->in_lambda, n->in_both, n->exps);
-  } else {
-    std::printf(" - - - -");
-  }
-  for (const int v : {nonzero, replaced, resampled}) {
-    if (v >= 0) {
-      std::printf(" %d", v);
-    } else {
-      std::printf(" -");
-    }
-  }
-  std::printf("\n");
-}
-double srl_mm(mm_q4 v) { return static_cast<double>(v) / kMmOne; }
-double srl_deg(Angle a) { return static_cast<double>(angle_to_deg_q16(a)) / kQ16One; }
-int srl_candidates(LineKind kind) { return kind == LineKind::wall ? 8 : kind == LineKind::line ? 3 : 11; }
-
-// The measured calls (see the top of this file); `list` prints them instead
-// of being traced (the same calls, in the same order).
-void srl_measure(bool stages, bool list, const SrlState* states) {
-  static ParticleFilter f, predicted;
-  static FilterWorkspace workspace;
-  for (int k = 0; k < kSrlStateCount; ++k) {
-    const SrlState& s = states[k];
-    const SrlPose& p = kSrlPoses[s.pose];
-    const Pose truth = srl_walk(s.truth, s.filter.params);
-    const LineReading lines[4] = {srl_line_reading(truth, p.wall, LineKind::wall),
-                                  srl_line_reading(truth, p.line, LineKind::line),
-                                  srl_line_reading(truth, p.wall, LineKind::unknown),
-                                  srl_line_reading(truth, p.line, LineKind::unknown)};
-    const LandmarkReading landmark = srl_landmark_reading(truth, p.landmark);
-    WeighResult w{};
-    if (stages) {
-      f = s.filter;
-      g_sink = static_cast<std::int32_t>(predict(kSrlOdometry, &f));
-      if (list) srl_print("stages", "predict", s, k, "-", -1, 0, 0, nullptr, -1, -1);
-      predicted = f;
-      g_sink = static_cast<std::int32_t>(weigh_landmark(landmark, &f, &workspace, &w)) + w.nonzero;
-      if (list) {
-        srl_print("stages", "weigh_landmark", s, k, "landmark", srl_mm(landmark.distance), srl_deg(landmark.bearing), 0,
-                  nullptr, w.nonzero, -1);
-      }
-      for (const LineReading& r : lines) {
-        f = predicted;
-        g_sink = static_cast<std::int32_t>(weigh_line(r, &f, &workspace, &w)) + w.nonzero;
-        if (list) {
-          const SrlReachCounts n = srl_reach_counts(r, predicted);
-          srl_print("stages", "weigh_line", s, k, srl_kind_name(r.kind), srl_mm(r.lambda), srl_deg(r.zeta),
-                    srl_candidates(r.kind), &n, w.nonzero, -1);
-        }
-      }
-      // The state the last weigh (unknown kind, the painted line) left.
-      g_sink = static_cast<std::int32_t>(normalize_weights(&f));
-      if (list) srl_print("stages", "normalize_weights", s, k, "-", -1, 0, 0, nullptr, -1, -1);
-      g_sink = effective_sample_size(f);
-      if (list) srl_print("stages", "effective_sample_size", s, k, "-", -1, 0, 0, nullptr, -1, -1);
-      g_sink = static_cast<std::int32_t>(replace_particles(&f, &workspace));
-      if (list) srl_print("stages", "replace_particles", s, k, "-", -1, 0, 0, nullptr, -1, -1);
-      std::int32_t replaced = 0;
-      g_sink = static_cast<std::int32_t>(reset_from_line(lines[3], w, &f, &replaced)) + replaced;
-      if (list) srl_print("stages", "reset_from_line", s, k, "unknown", srl_mm(lines[3].lambda), srl_deg(lines[3].zeta),
-                          0, nullptr, w.nonzero, replaced);
-      PoseEstimate e{};
-      g_sink = static_cast<std::int32_t>(estimate_pose(f, &e)) + e.mean.x;
-      if (list) srl_print("stages", "estimate_pose", s, k, "-", -1, 0, 0, nullptr, -1, -1);
-    } else {
-      for (int i = 2; i < 4; ++i) {
-        StepReadings readings{};
-        readings.line_count = 1;
-        readings.lines[0] = lines[i];
-        StepResult result{};
-        f = s.filter;
-        g_sink = static_cast<std::int32_t>(srl_step(kSrlOdometry, readings, &f, &workspace, &result)) +
-                 result.replaced;
-        if (list) {
-          // What the step's weigh saw: the same predict on a copy (the same bits).
-          predicted = s.filter;
-          (void)predict(kSrlOdometry, &predicted);
-          const SrlReachCounts n = srl_reach_counts(lines[i], predicted);
-          (void)weigh_line(lines[i], &predicted, &workspace, &w);
-          // srl_step's rule: normalize and test the ESS only after a weigh
-          // some particle survived.
-          int resampled = 0;
-          if (w.nonzero > 0) {
-            (void)normalize_weights(&predicted);
-            resampled = needs_replacement(predicted) ? 1 : 0;
-          }
-          srl_print("steps", "srl_step", s, k, "unknown", srl_mm(lines[i].lambda), srl_deg(lines[i].zeta), 11, &n,
-                    w.nonzero, result.replaced, resampled);
-        }
-      }
-    }
-  }
-}
-
-int run_srl(const char* mode, const char* path) {
-  const bool list = std::strcmp(mode, "srl_list") == 0, stages = std::strcmp(mode, "srl_stages") == 0;
-  if (!list && !stages && std::strcmp(mode, "srl_steps") != 0) return -1;
-  static SrlState states[kSrlStateCount];
-  if (list) {
-    if (srl_build_states(states) != 0) return 1;
-    std::FILE* out = std::fopen(path, "wb");
-    if (out == nullptr || std::fwrite(states, sizeof states, 1, out) != 1 || std::fclose(out) != 0) {
-      std::fprintf(stderr, "cycle_harness: cannot write %s\n", path);
-      return 1;
-    }
-    std::printf("phase function scenario state pose kind lambda_mm zeta_deg candidates in_lambda in_both exps "
-                "nonzero replaced\n");
-    srl_measure(true, true, states);
-    srl_measure(false, true, states);
-    return 0;
-  }
-  std::FILE* in = std::fopen(path, "rb");
-  const bool read = in != nullptr && std::fread(states, sizeof states, 1, in) == 1;
-  if (in != nullptr) std::fclose(in);
-  if (!read) {
-    std::fprintf(stderr, "cycle_harness: cannot read %s (made by srl_list)\n", path);
-    return 1;
-  }
-  srl_measure(stages, false, states);
-  return 0;
 }
 
 void run(const char* name, std::uint32_t stride) {
@@ -449,7 +155,7 @@ void run(const char* name, std::uint32_t stride) {
 
 int main(int argc, char** argv) {
   if (argc >= 2 && std::strncmp(argv[1], "srl", 3) == 0) {
-    const int status = argc == 3 ? run_srl(argv[1], argv[2]) : -1;
+    const int status = argc == 3 ? bench::run_srl(argv[1], argv[2]) : -1;
     if (status < 0) std::fprintf(stderr, "usage: cycle_harness srl_list|srl_stages|srl_steps STATES\n");
     return status < 0 ? 2 : status;
   }
@@ -473,8 +179,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (pack_mode) {
-    const int status = robots ? run_robots(argv[1], argv[2], static_cast<std::uint32_t>(stride), list)
-                              : run_lines(argv[1], argv[2], static_cast<std::uint32_t>(stride));
+    const int status = robots ? bench::run_robots(argv[1], argv[2], static_cast<std::uint32_t>(stride), list)
+                              : bench::run_lines(argv[1], argv[2], static_cast<std::uint32_t>(stride));
     if (status < 0) std::fprintf(stderr, "cycle_harness: unknown mode '%s'\n", argv[1]);
     return status < 0 ? 2 : status;
   }

@@ -40,15 +40,12 @@ struct Tally {
   std::string worst_lambda_at, worst_zeta_at;
 };
 
-// One frame through every stage of both, with `params`.
-void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace* hough, Tally* tally) {
+// Edge pixels, polarity, axis, sub-pixel positions on the grid.
+void compare_points(const CorpusFile& f, const FieldMask& field, const LineParams& params, EdgePoints* points,
+                    Tally* tally) {
   const std::string& at = f.name;
-  FieldMask field;
-  ASSERT_EQ(make_field_mask(f.frame, &field), Status::ok);
   EdgeWorkspace scratch;
-  auto points = std::make_unique<EdgePoints>();
-  ASSERT_EQ(extract_edge_points(f.frame, field, params, &scratch, points.get()), Status::ok);
-  // Edge pixels, polarity, axis, sub-pixel positions on the grid.
+  ASSERT_EQ(extract_edge_points(f.frame, field, params, &scratch, points), Status::ok);
   const std::vector<ref::EdgePointD> ref_points = ref::edge_points(f.frame, params, ref::Flavour::reference);
   ASSERT_EQ(static_cast<long>(ref_points.size()), points->count + points->dropped) << at;
   for (int i = 0; i < points->count; ++i) {
@@ -60,11 +57,12 @@ void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace
         << int(e.py) << " vs reference (" << r.x << ", " << r.y << ")";
   }
   tally->points += points->count;
+}
 
-  // Every accumulator cell and both peaks, from the core's points.
-  HoughPeak peaks[kPolarities];
-  ASSERT_EQ(hough_transform(*points, hough, peaks), Status::ok);
-  const std::vector<ref::EdgePointD> same_points = ref::from_core(*points);
+// Every accumulator cell and both peaks, from the core's points.
+void compare_hough(const std::string& at, const EdgePoints& points, const std::vector<ref::EdgePointD>& same_points,
+                   HoughWorkspace* hough, HoughPeak* peaks, Tally* tally) {
+  ASSERT_EQ(hough_transform(points, hough, peaks), Status::ok);
   const ref::Hough h = ref::hough(same_points, ref::Flavour::reference);
   for (int p = 0; p < kPolarities; ++p) {
     for (int m = 0; m < kHoughAngles; ++m) {
@@ -78,21 +76,57 @@ void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace
         << " reference " << h.peaks[p].votes << "@" << h.peaks[p].m << "," << h.peaks[p].rho;
   }
   tally->cells += 2L * kHoughAngles * kHoughRhoCells;
+}
 
-  // Segments, kind and observation, each from the core's previous stage.
+// What the core and the reference make of one frame's camera reading.
+struct Cameras {
   CameraModel model{};
   CameraTransform transform{};
   ref::Transform ref_transform{};
+};
+
+// A segment's observation: the same status and clipping, lambda and zeta
+// into the tally's worst.
+void compare_observation(const CorpusFile& f, const LineSegment& seg, const Cameras& c, const LineParams& params, int p,
+                         Tally* tally) {
+  const std::string& at = f.name;
+  LineObservation o{};
+  const Status so = observe_segment(seg, c.transform, c.model, params, &o);
+  const ref::ObservationD ro =
+      ref::observe(to_reference(seg), c.ref_transform, kErs1100Camera, f.kind, params, ref::Flavour::reference);
+  ASSERT_EQ(so, ro.status) << at << " observation " << p;
+  ASSERT_TRUE(o.clipped[0] == ro.clipped[0] && o.clipped[1] == ro.clipped[1]) << at;
+  if (so != Status::ok) return;
+  ++tally->observations;
+  tally->clipped += o.clipped[0] || o.clipped[1];
+  tally->side_mismatch += o.field_toward_robot != ro.field_toward_robot;
+  const double dl = std::fabs(o.lambda / 16.0 - ro.lambda_mm);
+  const double dz = std::fabs(wrap_deg(angle_to_deg_q16(o.zeta) / 65536.0 - ro.zeta_deg));
+  if (dl > tally->worst_lambda) {
+    tally->worst_lambda = dl;
+    tally->worst_lambda_at = at;
+  }
+  if (dz > tally->worst_zeta) {
+    tally->worst_zeta = dz;
+    tally->worst_zeta_at = at;
+  }
+}
+
+// Segments, kind and observation, each from the core's previous stage.
+void compare_segments(const CorpusFile& f, const FieldMask& field, const LineParams& params, const EdgePoints& points,
+                      const std::vector<ref::EdgePointD>& same_points, const HoughPeak* peaks, Tally* tally) {
+  const std::string& at = f.name;
+  Cameras c;
   const HeadAngles head = host::head_angles(f.reading);
   const LegHeights legs = host::leg_heights(f.reading);
-  ASSERT_EQ(make_camera_model(kErs1100Camera, f.kind, &model), Status::ok);
-  ASSERT_EQ(camera_transform(kErs1100, head, legs, &transform), Status::ok) << at;
-  ASSERT_EQ(ref::camera_transform(kErs1100, head, legs, &ref_transform), Status::ok) << at;
+  ASSERT_EQ(make_camera_model(kErs1100Camera, f.kind, &c.model), Status::ok);
+  ASSERT_EQ(camera_transform(kErs1100, head, legs, &c.transform), Status::ok) << at;
+  ASSERT_EQ(ref::camera_transform(kErs1100, head, legs, &c.ref_transform), Status::ok) << at;
   for (int p = 0; p < kPolarities; ++p) {
     const Polarity polarity = static_cast<Polarity>(p);
     LineSegment seg{};
     ref::SegmentD ref_seg{};
-    const Status s = segment_from_peak(*points, polarity, peaks[p], params, &seg);
+    const Status s = segment_from_peak(points, polarity, peaks[p], params, &seg);
     ASSERT_EQ(s, ref::segment(same_points, polarity, peaks[p], params, ref::Flavour::reference, &ref_seg)) << at;
     if (s != Status::ok) continue;
     ASSERT_TRUE(seg.reliability == ref_seg.reliability && seg.first == ref_seg.first && seg.last == ref_seg.last &&
@@ -106,28 +140,20 @@ void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace
         << at << " kind " << p << ": core " << seg.field_pixels[0] << "/" << seg.field_pixels[1] << " reference "
         << ref_kind.field_pixels[0] << "/" << ref_kind.field_pixels[1];
     ++tally->segments;
-
-    LineObservation o{};
-    const Status so = observe_segment(seg, transform, model, params, &o);
-    const ref::ObservationD ro =
-        ref::observe(to_reference(seg), ref_transform, kErs1100Camera, f.kind, params, ref::Flavour::reference);
-    ASSERT_EQ(so, ro.status) << at << " observation " << p;
-    ASSERT_TRUE(o.clipped[0] == ro.clipped[0] && o.clipped[1] == ro.clipped[1]) << at;
-    if (so != Status::ok) continue;
-    ++tally->observations;
-    tally->clipped += o.clipped[0] || o.clipped[1];
-    tally->side_mismatch += o.field_toward_robot != ro.field_toward_robot;
-    const double dl = std::fabs(o.lambda / 16.0 - ro.lambda_mm);
-    const double dz = std::fabs(wrap_deg(angle_to_deg_q16(o.zeta) / 65536.0 - ro.zeta_deg));
-    if (dl > tally->worst_lambda) {
-      tally->worst_lambda = dl;
-      tally->worst_lambda_at = at;
-    }
-    if (dz > tally->worst_zeta) {
-      tally->worst_zeta = dz;
-      tally->worst_zeta_at = at;
-    }
+    ASSERT_NO_FATAL_FAILURE(compare_observation(f, seg, c, params, p, tally));
   }
+}
+
+// One frame through every stage of both, with `params`.
+void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace* hough, Tally* tally) {
+  FieldMask field;
+  ASSERT_EQ(make_field_mask(f.frame, &field), Status::ok);
+  auto points = std::make_unique<EdgePoints>();
+  ASSERT_NO_FATAL_FAILURE(compare_points(f, field, params, points.get(), tally));
+  HoughPeak peaks[kPolarities];
+  const std::vector<ref::EdgePointD> same_points = ref::from_core(*points);
+  ASSERT_NO_FATAL_FAILURE(compare_hough(f.name, *points, same_points, hough, peaks, tally));
+  ASSERT_NO_FATAL_FAILURE(compare_segments(f, field, params, *points, same_points, peaks, tally));
   ++tally->frames;
 }
 

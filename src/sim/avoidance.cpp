@@ -185,6 +185,70 @@ int feet_out(const FieldPose& p, int j, double side) {
   return n;
 }
 
+// The robot seen now replaces the memory (within a step, the nearest seen).
+// True when the robot remembered is within L_f ahead and L_s aside (sec.
+// 6.2.2): the robot then stops, or side-steps away from it.
+bool remember_robot(const Percept& seen, Agent* a) {
+  for (const SeenRobot& r : seen.robots) {
+    if (!a->remembers_robot || a->robot_age > 0 || std::hypot(r.x_mm, r.y_mm) < std::hypot(a->robot_x, a->robot_y)) {
+      a->remembers_robot = true, a->robot_x = r.x_mm, a->robot_y = r.y_mm, a->robot_age = 0;
+    }
+  }
+  return a->remembers_robot && a->robot_y > 0 && a->robot_y < kAvoidAheadMm && std::fabs(a->robot_x) < kAvoidSideMm;
+}
+
+// The decision of one robot of the robot experiment: with the other robot
+// `near`, stop (the stop type) or side-step away from it; else avoid
+// walls/lines.
+void robot_decision(const Percept& seen, bool near, bool stop_type, Agent* a, RobotAvoidance* out) {
+  // A turn on the spot swings the rear through 160 mm: it waits while
+  // the other robot is remembered that near (assumed, docs/experiments.md).
+  // It waits at most kMaxWaitSeconds (two robots may wait for each other).
+  const bool too_close_to_turn = a->remembers_robot && std::hypot(a->robot_x, a->robot_y) < kTurnClearanceMm;
+  if (a->turn_steps > 0 && too_close_to_turn && a->waited < kMaxWaitSeconds) {
+    a->pending = kStand;
+    a->waited += kStepSeconds;
+    ++out->waits;
+  } else if (near && a->turn_steps == 0) {
+    a->waited = 0;
+    remember_lines(seen, a);
+    a->pending = stop_type ? kStand : side_step(a->robot_x >= 0 ? -1.0 : 1.0);
+    ++(stop_type ? out->stops : out->side_steps);
+  } else {
+    bool stopped = false;
+    if (a->turn_steps == 0) a->waited = 0;
+    a->pending = line_decision(seen, kRobotsAvoidLineMm, a, &stopped);
+    out->line_stops += stopped;
+  }
+}
+
+// The two robots' encounter in progress (Table 6.2), from the truth.
+struct RobotEncounter {
+  bool active = false, failed = false;
+};
+
+// One step of the encounter: it begins within kRobotEncounterMm, fails when
+// the two touch, ends beyond kRobotEncounterEndMm.
+void track_robot_encounter(const Agent (&agents)[2], bool touched, RobotEncounter* e, RobotAvoidance* out) {
+  const double gap = footprint_gap(agents[0].truth, agents[1].truth);
+  if (!e->active && gap < kRobotEncounterMm) {
+    e->active = true, e->failed = false;
+    ++out->encounters;
+  }
+  if (!e->active) return;
+  if ((touched || gap <= 0) && !e->failed) {  // what the two were doing when they first touched
+    out->touch_turning += agents[0].turn_steps > 0 || agents[1].turn_steps > 0 ||
+                          agents[0].pending.dtheta_deg != 0 || agents[1].pending.dtheta_deg != 0;
+    out->touch_unseen += !agents[0].remembers_robot && !agents[1].remembers_robot;
+  }
+  e->failed = e->failed || touched || gap <= 0;
+  if (gap > kRobotEncounterEndMm) {
+    e->active = false;
+    out->avoided += !e->failed;
+    out->collisions += e->failed;
+  }
+}
+
 }  // namespace
 
 bool run_avoid_lines(const AvoidOptions& o, LineAvoidance* out, std::string* error) {
@@ -261,7 +325,7 @@ bool run_avoid_robots(const AvoidOptions& o, RobotAvoidance* out, std::string* e
     agents[1].truth = random_start(&start_rng);
   }
   Observer observers[2] = {Observer(o.observe, o.render), Observer(o.observe, o.render)};
-  bool active = false, failed = false;
+  RobotEncounter encounter;
   int head_hold[2] = {-1, -1};  // the head's phase, held while a robot is near
   const int steps = static_cast<int>(o.minutes * 60 / kStepSeconds);
   for (int k = 0; k < steps; ++k) {
@@ -285,60 +349,17 @@ bool run_avoid_robots(const AvoidOptions& o, RobotAvoidance* out, std::string* e
         *error = "impossible camera state";
         return false;
       }
-      // A robot (seen now, or remembered) within L_f ahead and L_s aside:
-      // stop, or side-step away from it.
-      for (const SeenRobot& r : seen.robots) {
-        if (!a.remembers_robot || a.robot_age > 0 || std::hypot(r.x_mm, r.y_mm) < std::hypot(a.robot_x, a.robot_y)) {
-          a.remembers_robot = true, a.robot_x = r.x_mm, a.robot_y = r.y_mm, a.robot_age = 0;
-        }
-      }
-      const bool near = a.remembers_robot && a.robot_y > 0 && a.robot_y < kAvoidAheadMm &&
-                        std::fabs(a.robot_x) < kAvoidSideMm;
+      const bool near = remember_robot(seen, &a);
       head_hold[i] = near && a.robot_age == 0 ? phase : -1;
-      // A turn on the spot swings the rear through 160 mm: it waits while
-      // the other robot is remembered that near (assumed, docs/experiments.md).
-      // It waits at most kMaxWaitSeconds (two robots may wait for each other).
-      const bool too_close_to_turn = a.remembers_robot && std::hypot(a.robot_x, a.robot_y) < kTurnClearanceMm;
-      if (a.turn_steps > 0 && too_close_to_turn && a.waited < kMaxWaitSeconds) {
-        a.pending = kStand;
-        a.waited += kStepSeconds;
-        ++out->waits;
-      } else if (near && a.turn_steps == 0) {
-        a.waited = 0;
-        remember_lines(seen, &a);
-        a.pending = i == 0 ? kStand : side_step(a.robot_x >= 0 ? -1.0 : 1.0);
-        ++(i == 0 ? out->stops : out->side_steps);
-      } else {
-        bool stopped = false;
-        if (a.turn_steps == 0) a.waited = 0;
-        a.pending = line_decision(seen, kRobotsAvoidLineMm, &a, &stopped);
-        out->line_stops += stopped;
-      }
+      robot_decision(seen, near, i == 0, &a, out);
     }
-    const double gap = footprint_gap(agents[0].truth, agents[1].truth);
-    if (!active && gap < kRobotEncounterMm) {
-      active = true, failed = false;
-      ++out->encounters;
-    }
-    if (active) {
-      if ((touched || gap <= 0) && !failed) {  // what the two were doing when they first touched
-        out->touch_turning += agents[0].turn_steps > 0 || agents[1].turn_steps > 0 ||
-                              agents[0].pending.dtheta_deg != 0 || agents[1].pending.dtheta_deg != 0;
-        out->touch_unseen += !agents[0].remembers_robot && !agents[1].remembers_robot;
-      }
-      failed = failed || touched || gap <= 0;
-      if (gap > kRobotEncounterEndMm) {
-        active = false;
-        out->avoided += !failed;
-        out->collisions += failed;
-      }
-    }
+    track_robot_encounter(agents, touched, &encounter, out);
     out->steps = k + 1;
     if (o.progress && k % 2 == 1) o.progress(t + kStepSeconds);
   }
-  if (active) {
-    out->avoided += !failed;
-    out->collisions += failed;
+  if (encounter.active) {
+    out->avoided += !encounter.failed;
+    out->collisions += encounter.failed;
   }
   return true;
 }

@@ -26,6 +26,112 @@ FieldPose pose_of(const turf::Pose& p) { return FieldPose{p.x / 16.0, p.y / 16.0
 bool uses_lines(ReturnCondition c) { return c == ReturnCondition::lines || c == ReturnCondition::both; }
 bool uses_landmarks(ReturnCondition c) { return c == ReturnCondition::landmarks || c == ReturnCondition::both; }
 
+// The robot seen lately (the nearest point seen, Sigma_robot), carried by the
+// commands walked since.
+struct RobotMemory {
+  bool seen = false;
+  double x = 0, y = 0, age = 0;
+};
+
+// The samples spread around the start (sec. 6.3). False when the filter
+// refuses its parameters.
+bool init_filter(const ReturnOptions& o, Random* start_rng, ParticleFilter* filter) {
+  const turf::Pose start{q4_of_mm(kReturnStart.x_mm), q4_of_mm(kReturnStart.y_mm),
+                         angle_of_deg(kReturnStart.theta_deg)};
+  const std::uint32_t filter_seed = static_cast<std::uint32_t>(start_rng->next());
+  return init_gaussian(filter_seed, o.filter, start, q4_of_mm(kStartSdMm),
+                       static_cast<std::int32_t>(kStartSdDeg * 65536), filter) == Status::ok;
+}
+
+// This step's decision from the estimate: stop past kStopX (sec. 6.3), else
+// the return behaviour. Sets *over when the run is over after this step.
+Command return_decision(const ReturnOptions& o, const Estimate& e, const RobotMemory& robot, double t, double* stood,
+                        bool* over, ReturnRun* out) {
+  const bool stop = e.x + e.sd_x > kStopX && (o.stop_max_sd_mm <= 0 || e.sd_x <= o.stop_max_sd_mm);
+  if (stop) {
+    if (!out->stopped) out->t_g_s = t + kStepSeconds;
+    out->stopped = true;
+    // Odometry and walls/lines: the run is over after this step; with
+    // landmarks the robot keeps looking, and walks again if the samples
+    // move back (sec. 6.3), until it has stood kSettledSeconds.
+    *stood += kStepSeconds;
+    *over = !uses_landmarks(o.condition) || *stood >= kSettledSeconds;
+    return kStand;
+  }
+  out->stopped = false;
+  *stood = 0;
+  const bool obstacle = robot.seen && robot.age <= kRobotMemorySeconds && robot.y > 0 && robot.y < kAvoidAheadMm &&
+                        std::fabs(robot.x) < kAvoidSideMm;
+  return return_behaviour(FieldPose{e.x, e.y, e.theta}, obstacle, robot.x);
+}
+
+// The true motion of command c: blocked by the standing robot or a wall.
+void walk_blocked(const Command& c, const GaitModel& model, const Gait& gait, Random* gait_rng, FieldPose* truth,
+                  ReturnRun* out) {
+  const FieldPose moved = walk(*truth, c, model, gait, gait_rng);
+  if (footprints_overlap(moved, kStandingRobot)) {
+    ++out->collisions;
+  } else if (!inside_field(q4_of_mm(moved.x_mm), q4_of_mm(moved.y_mm))) {
+    ++out->wall_contacts;
+  } else {
+    *truth = moved;
+  }
+}
+
+// The head (sec. 6.3): t = 25 while measuring landmarks, -10 otherwise;
+// with both, the two alternate every head period. And what is looked for.
+void plan_look(const ReturnOptions& o, bool measuring, const Estimate& e, const Command& c, int k, double t,
+               CameraState* head, Looking* looking) {
+  const bool landmark_phase = measuring && uses_landmarks(o.condition) &&
+                              (o.condition == ReturnCondition::landmarks || head_phase(t) % 2 == 1);
+  head->tilt_deg = landmark_phase ? kLandmarkTiltDeg : kLineTiltDeg;
+  head->pan_deg = scheduled_pan_deg(t);
+  head->legs_mm = posture_legs_mm(c, k);
+  const bool spread_ok = o.line_gate_mm <= 0 || e.sd_x < o.line_gate_mm;
+  looking->lines = measuring && uses_lines(o.condition) && !landmark_phase && spread_ok;
+  // model: the penalty and halfway lines only, as the thesis's simulator (sec. 5.4.2).
+  looking->walls = false;
+  looking->kinds_known = o.model_kinds_known;
+  looking->landmarks = landmark_phase;
+  looking->robots = !landmark_phase;
+}
+
+// The nearest robot seen now replaces the memory.
+void remember_robots(const Percept& seen, RobotMemory* robot) {
+  for (std::size_t r = 0; r < seen.robots.size(); ++r) {
+    const SeenRobot& sr = seen.robots[r];
+    if (r == 0 || std::hypot(sr.x_mm, sr.y_mm) < std::hypot(robot->x, robot->y)) robot->x = sr.x_mm, robot->y = sr.y_mm;
+    robot->seen = true;
+    robot->age = 0;
+  }
+}
+
+// The step's readings for the filter (up to kMaxReadings of each kind), and
+// in `used` the walls/lines among them.
+StepReadings readings_of(const Percept& seen, std::vector<SeenLine>* used) {
+  StepReadings readings{};
+  for (const SeenLine& l : seen.lines) {
+    if (readings.line_count == kMaxReadings) break;
+    readings.lines[readings.line_count++] = l.reading;
+    used->push_back(l);
+  }
+  for (const LandmarkReading& l : seen.landmarks) {
+    if (readings.landmark_count < kMaxReadings) readings.landmarks[readings.landmark_count++] = l;
+  }
+  return readings;
+}
+
+// The step kept for the pictures, with the filter's particles.
+ReturnStep trace_step(double t, const FieldPose& truth, const Estimate& e, const Command& c, const CameraState& head,
+                      const std::vector<SeenLine>& used, const Percept& seen, const StepResult& result,
+                      const ParticleFilter& filter) {
+  ReturnStep step{t + kStepSeconds, truth, FieldPose{e.x, e.y, e.theta}, e.sd_x, e.sd_y, e.sd_theta, c, head,
+                  used, static_cast<int>(seen.landmarks.size()), static_cast<int>(seen.robots.size()),
+                  result.replaced, {}};
+  for (const Particle& p : filter.particles) step.particles.push_back(pose_of(p.pose));
+  return step;
+}
+
 }  // namespace
 
 const EnumName<ReturnCondition> kReturnConditionNames[4] = {{ReturnCondition::dead_reckoning, "dead-reckoning"},
@@ -59,10 +165,7 @@ bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* er
   const Gait gait = draw_gait(o.gait, &gait_rng);
   const auto filter = std::make_unique<ParticleFilter>();
   const auto workspace = std::make_unique<FilterWorkspace>();
-  const turf::Pose start{q4_of_mm(kReturnStart.x_mm), q4_of_mm(kReturnStart.y_mm), angle_of_deg(kReturnStart.theta_deg)};
-  const std::uint32_t filter_seed = static_cast<std::uint32_t>(start_rng.next());
-  if (init_gaussian(filter_seed, o.filter, start, q4_of_mm(kStartSdMm), static_cast<std::int32_t>(kStartSdDeg * 65536),
-                    filter.get()) != Status::ok) {
+  if (!init_filter(o, &start_rng, filter.get())) {
     *error = "the filter refused its parameters";
     return false;
   }
@@ -74,8 +177,9 @@ bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* er
   FieldPose truth = kReturnStart;
   const std::vector<OtherRobot> others{OtherRobot{kStandingRobot, Team::blue}};
   Observer observer(o.observe, o.render);
-  bool measuring = false, seen_robot = false;
-  double robot_x = 0, robot_y = 0, robot_age = 0, stood = 0;
+  bool measuring = false;
+  RobotMemory robot;
+  double stood = 0;
   const int max_steps = static_cast<int>(o.max_seconds / kStepSeconds);
   // A decision is walked one step late: the walk and the behaviour run
   // asynchronously, so a stop command still lets one step go (sec. 6.2.1;
@@ -86,78 +190,25 @@ bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* er
     const double t = k * kStepSeconds;
     // Measurements start once the mean x reaches 0 (sec. 6.3: past the robot).
     measuring = measuring || e.x >= 0;
-    const bool stop = e.x + e.sd_x > kStopX && (o.stop_max_sd_mm <= 0 || e.sd_x <= o.stop_max_sd_mm);
-    Command decision = kStand;
-    if (stop) {
-      if (!out->stopped) out->t_g_s = t + kStepSeconds;
-      out->stopped = true;
-      // Odometry and walls/lines: the run is over after this step; with
-      // landmarks the robot keeps looking, and walks again if the samples
-      // move back (sec. 6.3), until it has stood kSettledSeconds.
-      stood += kStepSeconds;
-      over = !uses_landmarks(o.condition) || stood >= kSettledSeconds;
-    } else {
-      out->stopped = false;
-      stood = 0;
-      const bool obstacle = seen_robot && robot_age <= kRobotMemorySeconds && robot_y > 0 &&
-                            robot_y < kAvoidAheadMm && std::fabs(robot_x) < kAvoidSideMm;
-      decision = return_behaviour(FieldPose{e.x, e.y, e.theta}, obstacle, robot_x);
-    }
+    const Command decision = return_decision(o, e, robot, t, &stood, &over, out);
     const Command c = pending;
     pending = decision;
-
-    // The true motion: blocked by the standing robot or a wall.
-    const FieldPose moved = walk(truth, c, o.gait, gait, &gait_rng);
-    if (footprints_overlap(moved, kStandingRobot)) {
-      ++out->collisions;
-    } else if (!inside_field(q4_of_mm(moved.x_mm), q4_of_mm(moved.y_mm))) {
-      ++out->wall_contacts;
-    } else {
-      truth = moved;
+    walk_blocked(c, o.gait, gait, &gait_rng, &truth, out);
+    if (robot.seen) {
+      carry_point(c, &robot.x, &robot.y);
+      robot.age += kStepSeconds;
     }
-    if (seen_robot) {
-      carry_point(c, &robot_x, &robot_y);
-      robot_age += kStepSeconds;
-    }
-
-    // The head (sec. 6.3): t = 25 while measuring landmarks, -10 otherwise;
-    // with both, the two alternate every head period.
-    const bool landmark_phase = measuring && uses_landmarks(o.condition) &&
-                                (o.condition == ReturnCondition::landmarks || head_phase(t) % 2 == 1);
     CameraState head;
-    head.tilt_deg = landmark_phase ? kLandmarkTiltDeg : kLineTiltDeg;
-    head.pan_deg = scheduled_pan_deg(t);
-    head.legs_mm = posture_legs_mm(c, k);
     Looking looking;
-    const bool spread_ok = o.line_gate_mm <= 0 || e.sd_x < o.line_gate_mm;
-    looking.lines = measuring && uses_lines(o.condition) && !landmark_phase && spread_ok;
-    // model: the penalty and halfway lines only, as the thesis's simulator (sec. 5.4.2).
-    looking.walls = false;
-    looking.kinds_known = o.model_kinds_known;
-    looking.landmarks = landmark_phase;
-    looking.robots = !landmark_phase;
+    plan_look(o, measuring, e, c, k, t, &head, &looking);
     Percept seen;
     if (!observer.look(truth, head, others, looking, &sense_rng, &seen)) {
       *error = "impossible camera state";
       return false;
     }
-    for (std::size_t r = 0; r < seen.robots.size(); ++r) {  // the nearest robot seen now replaces the memory
-      const SeenRobot& sr = seen.robots[r];
-      if (r == 0 || std::hypot(sr.x_mm, sr.y_mm) < std::hypot(robot_x, robot_y)) robot_x = sr.x_mm, robot_y = sr.y_mm;
-      seen_robot = true;
-      robot_age = 0;
-    }
-
-    StepReadings readings{};
+    remember_robots(seen, &robot);
     std::vector<SeenLine> used;
-    for (const SeenLine& l : seen.lines) {
-      if (readings.line_count == kMaxReadings) break;
-      readings.lines[readings.line_count++] = l.reading;
-      used.push_back(l);
-    }
-    for (const LandmarkReading& l : seen.landmarks) {
-      if (readings.landmark_count < kMaxReadings) readings.landmarks[readings.landmark_count++] = l;
-    }
+    const StepReadings readings = readings_of(seen, &used);
     StepResult result{};
     const Status s = srl_step(odometry_of(c), readings, filter.get(), workspace.get(), &result);
     if (s != Status::ok && s != Status::domain_error) {
@@ -170,13 +221,7 @@ bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* er
     const double off = std::hypot(e.x - truth.x_mm, e.y - truth.y_mm);
     if (off > kConfusionErrorMm && std::hypot(e.sd_x, e.sd_y) < kConfusionSpreadMm) out->confused = true;
     if (o.progress) o.progress(k + 1, t + kStepSeconds);
-    if (o.trace) {
-      ReturnStep step{t + kStepSeconds, truth, FieldPose{e.x, e.y, e.theta}, e.sd_x, e.sd_y, e.sd_theta, c, head,
-                      used, static_cast<int>(seen.landmarks.size()), static_cast<int>(seen.robots.size()),
-                      result.replaced, {}};
-      for (const Particle& p : filter->particles) step.particles.push_back(pose_of(p.pose));
-      out->trace.push_back(std::move(step));
-    }
+    if (o.trace) out->trace.push_back(trace_step(t, truth, e, c, head, used, seen, result, *filter));
   }
   out->final_x_mm = truth.x_mm;
   out->final_y_mm = truth.y_mm;

@@ -193,88 +193,87 @@ ParticleFilter g_filter;
 FrameWorkspace g_workspace;
 FrameResult g_result;
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  close_heap();
+// ------------------------------------------------------------------ the run
+struct Options {
   std::int32_t stride = 1;
   bool try_malloc = false, measure_stack = false;
   FilterParams params = kDefaultFilterParams;
+};
+
+Options parse_options(int argc, char** argv) {
+  Options o;
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
     if (same(a, "--stride") && i + 1 < argc) {
-      stride = parse_positive(argv[++i]);
-      if (stride == 0) fail("--stride wants a whole number 1 .. 100000", 2);
+      o.stride = parse_positive(argv[++i]);
+      if (o.stride == 0) fail("--stride wants a whole number 1 .. 100000", 2);
     } else if (same(a, "--line-reset") && i + 1 < argc) {
-      if (enum_from_name(argv[++i], &params.line_reset) != Status::ok) {
+      if (enum_from_name(argv[++i], &o.params.line_reset) != Status::ok) {
         fail("--line-reset wants thesis, lenser or never", 2);
       }
     } else if (same(a, "--try-malloc")) {
-      try_malloc = true;
+      o.try_malloc = true;
     } else if (same(a, "--watermark")) {
-      measure_stack = true;
+      o.measure_stack = true;
     } else {
       fail("usage: turf_firmware [--stride N] [--line-reset thesis|lenser|never] [--watermark] [--try-malloc] < FRAME_PACK", 2);
     }
   }
-  if (try_malloc) {
-    void* volatile p = std::malloc(16);  // aborts: the heap is closed
-    (void)p;
-    fail("malloc after start-up returned", 1);
-  }
+  return o;
+}
 
+// The frame pack's header: its record count.
+std::uint32_t read_header() {
   std::uint8_t header[bench::kFramePackHeader];
   if (!read_exactly(header, sizeof header)) fail("no frame-pack header on standard input", 1);
   for (int i = 0; i < 8; ++i) {
     if (header[i] != static_cast<std::uint8_t>(bench::kFramePackMagic[i])) fail("not a frame pack", 1);
   }
-  const std::uint32_t count = bench::get_u32(header + 8);
-  if (make_frame_settings(CameraKind::pinhole, &g_settings[0]) != Status::ok ||
-      make_frame_settings(CameraKind::thesis, &g_settings[1]) != Status::ok ||
-      init_uniform(1, params, &g_filter) != Status::ok) {
-    fail("start-up refused", 1);
-  }
+  return bench::get_u32(header + 8);
+}
 
-  Digest digest;
+struct Totals {
   std::int64_t processed = 0, camera_failures = 0, line_readings = 0, robots = 0, domain_errors = 0;
-  std::size_t deepest = 0;
+  std::size_t deepest = 0;  // the stack watermark's deepest
+};
+
+// Every stride-th record through process_frame, into the digest and the totals.
+void process_records(std::uint32_t count, const Options& o, Digest* digest, Totals* totals) {
   for (std::uint32_t i = 0; i < count; ++i) {
     if (!read_exactly(g_state, sizeof g_state) || !read_exactly(&g_record.frame, sizeof(Frame))) {
       fail("frame pack ends early", 1);
     }
-    if (i % static_cast<std::uint32_t>(stride) != 0) continue;
+    if (i % static_cast<std::uint32_t>(o.stride) != 0) continue;
     bench::decode_state(g_state, &g_record);
     FrameInput input{};
     input.head = g_record.head();
     input.legs = g_record.legs;
-    input.odometry = Odometry{0, 60 * kMmOne, angle_from_deg(processed % 2 == 0 ? 5 : -5)};
+    input.odometry = Odometry{0, 60 * kMmOne, angle_from_deg(totals->processed % 2 == 0 ? 5 : -5)};
     const Call call = call_process_frame(g_record.frame, input, g_settings[g_record.kind == CameraKind::thesis ? 1 : 0],
-                                         &g_filter, &g_workspace, &g_result, measure_stack);
+                                         &g_filter, &g_workspace, &g_result, o.measure_stack);
     const Status s = call.status;
-    if (call.stack > deepest) deepest = call.stack;
+    if (call.stack > totals->deepest) totals->deepest = call.stack;
     if (s == Status::domain_error) {
-      ++domain_errors;
+      ++totals->domain_errors;
     } else if (s != Status::ok) {
       fail(status_name(s), 1);
     }
-    ++processed;
-    camera_failures += g_result.camera != Status::ok;
-    line_readings += g_result.readings.line_count;
-    robots += g_result.robots.count;
-    digest.add(s);
-    digest_result(g_result, &digest);
+    ++totals->processed;
+    totals->camera_failures += g_result.camera != Status::ok;
+    totals->line_readings += g_result.readings.line_count;
+    totals->robots += g_result.robots.count;
+    digest->add(s);
+    digest_result(g_result, digest);
   }
-  for (const Particle& p : g_filter.particles) {
-    digest.add(p.pose.x);
-    digest.add(p.pose.y);
-    digest.add(p.pose.theta.bam);
-    digest.add(p.weight);
-  }
-  put_line("frames", processed);
-  put_line("camera_failures", camera_failures);
-  put_line("line_readings", line_readings);
-  put_line("robots", robots);
-  put_line("domain_errors", domain_errors);
+}
+
+// On stdout: the totals, the last estimate and the digest.
+void report(const Totals& t, const Digest& digest) {
+  put_line("frames", t.processed);
+  put_line("camera_failures", t.camera_failures);
+  put_line("line_readings", t.line_readings);
+  put_line("robots", t.robots);
+  put_line("domain_errors", t.domain_errors);
   put_line("resets", g_filter.resets);
   const PoseEstimate& e = g_result.step.estimate;
   put_line("estimate_x_mm_q4", e.mean.x);
@@ -283,7 +282,10 @@ int main(int argc, char** argv) {
   put_hex(digest.h);
   put("\n");
   flush();
-  // On stderr: start-up differs between C libraries, the results must not.
+}
+
+// On stderr: start-up differs between C libraries, the results must not.
+void report_resources(const Options& o, const Totals& t) {
   const HeapCount heap = heap_count();
   g_out_used = 0;
   put("turf_firmware: heap: ");
@@ -291,12 +293,41 @@ int main(int argc, char** argv) {
   put(" requests (");
   put_dec(static_cast<std::int64_t>(heap.bytes));
   put(" bytes) before main(), none after\n");
-  if (measure_stack) {
+  if (o.measure_stack) {
     put("turf_firmware: stack: ");
-    put_dec(static_cast<std::int64_t>(deepest));
+    put_dec(static_cast<std::int64_t>(t.deepest));
     put(" bytes written below process_frame's caller at the deepest (watermark)\n");
   }
   (void)!write(2, g_out, g_out_used);
   g_out_used = 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  close_heap();
+  const Options o = parse_options(argc, argv);
+  if (o.try_malloc) {
+    void* volatile p = std::malloc(16);  // aborts: the heap is closed
+    (void)p;
+    fail("malloc after start-up returned", 1);
+  }
+  const std::uint32_t count = read_header();
+  if (make_frame_settings(CameraKind::pinhole, &g_settings[0]) != Status::ok ||
+      make_frame_settings(CameraKind::thesis, &g_settings[1]) != Status::ok ||
+      init_uniform(1, o.params, &g_filter) != Status::ok) {
+    fail("start-up refused", 1);
+  }
+  Digest digest;
+  Totals totals;
+  process_records(count, o, &digest, &totals);
+  for (const Particle& p : g_filter.particles) {
+    digest.add(p.pose.x);
+    digest.add(p.pose.y);
+    digest.add(p.pose.theta.bam);
+    digest.add(p.weight);
+  }
+  report(totals, digest);
+  report_resources(o, totals);
   return 0;
 }

@@ -93,205 +93,219 @@ void check_weigh(Status s, const WeighResult& w, std::uint64_t sum_before, bool 
   }
 }
 
+// The filter: uniform, Gaussian, or every particle raw. False when the filter
+// refused its set-up (then there is nothing to test).
+bool init_filter(fuzz::Input* in, const FilterParams& params, bool params_ok) {
+  const std::uint8_t init = in->u8();
+  if (init < 96) {
+    const Status s = init_uniform(in->u32(), params, &g_filter);
+    FUZZ_CHECK(s == (params_ok ? Status::ok : Status::invalid_argument));
+    return s == Status::ok;
+  }
+  if (init < 192) {
+    const Pose mean = pose_from(in);
+    const Status s =
+        init_gaussian(in->u32(), params, mean, in->in(0, 2000 * kMmOne), in->in(0, 180 * kQ16One), &g_filter);
+    FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::invalid_argument}));
+    return s == Status::ok;
+  }
+  const bool zero_weights = init >= 250;
+  for (Particle& p : g_filter.particles) {
+    p.pose = Pose{in->i32(), in->i32(), Angle{in->u32()}};
+    p.weight = zero_weights ? 0 : in->u32() % (kWeightTotal / kParticleCount + 1);
+  }
+  rng_seed(in->u32(), &g_filter.rng);
+  g_filter.params = params;
+  g_filter.resets = 0;
+  return true;
+}
+
+void check_predict(fuzz::Input* in) {
+  const Odometry o{in->in(-1100 * kMmOne, 1100 * kMmOne), in->in(-1100 * kMmOne, 1100 * kMmOne), Angle{in->u32()}};
+  const Status s = predict(o, &g_filter);
+  FUZZ_CHECK(s == (odometry_in_range(o) ? Status::ok : Status::invalid_argument));
+  if (s != Status::ok) {
+    FUZZ_CHECK(unchanged());
+    return;
+  }
+  for (const Particle& p : g_filter.particles) {
+    FUZZ_CHECK(p.pose.x >= -kPoseLimit && p.pose.x <= kPoseLimit && p.pose.y >= -kPoseLimit &&
+               p.pose.y <= kPoseLimit);
+    FUZZ_CHECK(p.weight == g_before.particles[&p - g_filter.particles].weight);
+  }
+}
+
+// A weigh of reading r (needs_params: see check_weigh), then the reset from
+// the same reading.
+template <typename Reading, typename Weigh, typename Reset>
+void check_weigh_and_reset(const Reading& r, Weigh weigh, Reset reset, std::uint64_t sum_before, bool needs_params,
+                           bool ok_params) {
+  WeighResult w{};
+  check_weigh(weigh(r, &g_filter, &g_workspace, &w), w, sum_before, needs_params, ok_params);
+  std::int32_t replaced = -1;
+  const Status s = reset(r, w, &g_filter, &replaced);
+  FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::out_of_range, Status::invalid_argument}));
+  FUZZ_CHECK(s == Status::invalid_argument || (replaced >= 0 && replaced <= kParticleCount));
+}
+
+void check_normalize(std::uint64_t sum_before) {
+  const Status s = normalize_weights(&g_filter);
+  FUZZ_CHECK(s == (sum_before == 0 ? Status::domain_error : Status::ok));
+  if (s != Status::ok) {
+    FUZZ_CHECK(unchanged());
+  } else {
+    const std::uint64_t sum = weight_sum();
+    FUZZ_CHECK(sum <= kWeightTotal && sum + 2 * kParticleCount >= kWeightTotal);
+  }
+}
+
+void check_estimate() {
+  PoseEstimate e{};
+  const Status s = estimate_pose(g_filter, &e);
+  FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::domain_error}));
+  FUZZ_CHECK(unchanged());
+  if (s != Status::ok) return;
+  mm_q4 x0 = kPoseLimit, x1 = -kPoseLimit, y0 = kPoseLimit, y1 = -kPoseLimit;
+  for (const Particle& p : g_filter.particles) {
+    if (p.weight == 0) continue;
+    const mm_q4 x = clamp_to_pose_limit(p.pose.x), y = clamp_to_pose_limit(p.pose.y);
+    x0 = x < x0 ? x : x0, x1 = x > x1 ? x : x1, y0 = y < y0 ? y : y0, y1 = y > y1 ? y : y1;
+  }
+  FUZZ_CHECK(e.mean.x >= x0 - 1 && e.mean.x <= x1 + 1 && e.mean.y >= y0 - 1 && e.mean.y <= y1 + 1);
+  FUZZ_CHECK(e.sd_x >= 0 && e.sd_y >= 0 && e.sd_theta_deg_q16 >= 0 && e.sd_theta_deg_q16 <= 180 * kQ16One);
+}
+
+void check_step(fuzz::Input* in, bool ok_params) {
+  StepReadings r{};
+  r.line_count = in->in(0, kMaxReadings);
+  for (int k = 0; k < kMaxReadings; ++k) r.lines[k] = line_from(in);
+  r.landmark_count = in->in(0, kMaxReadings);
+  for (int k = 0; k < kMaxReadings; ++k) r.landmarks[k] = landmark_from(in);
+  const Odometry o{in->in(-1000 * kMmOne, 1000 * kMmOne), in->in(-1000 * kMmOne, 1000 * kMmOne), Angle{in->u32()}};
+  StepResult out{};
+  const Status s = srl_step(o, r, &g_filter, &g_workspace, &out);
+  FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::domain_error, Status::invalid_argument}));
+  const bool valid = ok_params && check_step_readings(r, g_filter.params) == Status::ok && odometry_in_range(o);
+  FUZZ_CHECK((s == Status::invalid_argument) == !valid);
+  if (s == Status::invalid_argument) {
+    FUZZ_CHECK(unchanged());
+    return;
+  }
+  FUZZ_CHECK(out.replaced >= 0 && out.replaced <= kParticleCount * (r.line_count + r.landmark_count));
+  FUZZ_CHECK(out.rejected >= 0 && out.rejected <= r.line_count + r.landmark_count);
+  FUZZ_CHECK(g_filter.resets == g_before.resets + out.replaced);
+}
+
+void check_draw(fuzz::Input* in) {
+  Pose p{0x1234, 0x5678, Angle{9}};
+  Rng rng = g_filter.rng;
+  const std::int32_t attempts = in->in(-2, 70);
+  const Status s = in->u8() % 2 ? draw_from_line(line_from(in), attempts, &rng, &p)
+                                : draw_from_landmark(landmark_from(in), g_filter.params, attempts, &rng, &p);
+  FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::out_of_range, Status::invalid_argument}));
+  FUZZ_CHECK(s == Status::invalid_argument || (attempts >= 1 && attempts <= kMaxDrawAttempts));
+  if (s != Status::ok) FUZZ_CHECK(p.x == 0x1234 && p.y == 0x5678 && p.theta.bam == 9);
+  if (s == Status::ok) FUZZ_CHECK(inside_field(p.x, p.y));
+}
+
+// One pose's likelihood against the double reference.
+void check_likelihood(fuzz::Input* in) {
+  const Pose pose = pose_from(in);
+  const LineReading r = line_from(in);
+  likelihood_q31 l = 0xDEADBEEFu;
+  const Status s = line_likelihood(pose, r, &l);
+  const bool named = (r.kind == LineKind::wall || r.kind == LineKind::line || r.kind == LineKind::unknown) &&
+                     r.lambda >= 0;  // the documented refusals: a kind with no name, lambda < 0
+  FUZZ_CHECK(s == (named ? Status::ok : Status::invalid_argument));
+  if (s != Status::ok) {
+    FUZZ_CHECK(l == 0xDEADBEEFu);
+    return;
+  }
+  // The core takes eq. 4.3.12-4.3.13's sd at the predicted distance from
+  // a table that ends at 4096 mm (clamped beyond: localization.md): the
+  // bound holds where every candidate is nearer (a fuzz finding, from a
+  // pose 6.9 m off the field).
+  const ref::LineReadingD rd = ref::from_core(r);
+  const ref::PoseD pd = ref::from_core(pose);
+  bool within_table = true;
+  const int first = r.kind == LineKind::line ? 8 : 0;
+  const int count = r.kind == LineKind::wall ? 8 : r.kind == LineKind::line ? 3 : kFieldLineCount;
+  for (int j = first; j < first + count; ++j) within_table = within_table && ref::line_candidate(pd, j).lambda_j <= 4096;
+  if (!within_table) return;
+  // The core rounds each predicted distance lambda_j to 1/16 mm, and near
+  // a wall, where sigma_lambda is 10 mm, that moves a density by a few
+  // 1e-3 of the best (a fuzz finding: 2.8e-3 at lambda 237 mm). So the
+  // reference is taken over the pose and its neighbours on the 1/16 mm
+  // grid, and the core must lie within that band, widened by the
+  // differential test's 2e-3 of the best (measured on poses inside the
+  // field; outside it the fuzzer found 3.1e-3, 650 mm beyond a wall:
+  // 1e-2 there). docs/reliability.md.
+  double lo = 1e300, hi = -1e300;
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      const ref::PoseD q{pd.x + dx / 16.0, pd.y + dy / 16.0, pd.theta};
+      const double v = ref::line_likelihood(q, rd) * ref::kLikelihoodScale;
+      lo = v < lo ? v : lo;
+      hi = v > hi ? v : hi;
+    }
+  }
+  const double best = ref::line_best(rd) * ref::kLikelihoodScale;
+  const double slack = (inside_field(pose.x, pose.y) ? 2e-3 : 1e-2) * best + 2;
+  FUZZ_CHECK(l >= lo - slack && l <= hi + slack);
+}
+
+// A reset rule with no name: the resets refuse, and change nothing.
+void check_unnamed_reset(fuzz::Input* in, const FilterParams& params) {
+  g_filter.params.line_reset = static_cast<ResetRule>(3 + in->u8() % 200);
+  g_before = g_filter;
+  const WeighResult w{in->u32(), in->u32(), in->in(0, kParticleCount)};
+  std::int32_t replaced = -7;
+  FUZZ_CHECK(reset_from_line(line_from(in), w, &g_filter, &replaced) == Status::invalid_argument);
+  FUZZ_CHECK(reset_from_landmark(landmark_from(in), w, &g_filter, &replaced) == Status::invalid_argument);
+  FUZZ_CHECK(unchanged() && replaced == -7);
+  g_filter.params = params;
+}
+
+// One operation on the filter, chosen by the next byte.
+void check_operation(fuzz::Input* in, const FilterParams& params) {
+  g_before = g_filter;
+  const std::uint64_t sum_before = weight_sum();
+  const bool ok_params = check_filter_params(g_filter.params) == Status::ok;
+  switch (in->u8() % 11) {
+    case 0: check_predict(in); break;
+    case 1: check_weigh_and_reset(line_from(in), weigh_line, reset_from_line, sum_before, false, ok_params); break;
+    case 2:
+      check_weigh_and_reset(landmark_from(in), weigh_landmark, reset_from_landmark, sum_before, true, ok_params);
+      break;
+    case 3: check_normalize(sum_before); break;
+    case 4: {
+      const Status s = replace_particles(&g_filter, &g_workspace);
+      FUZZ_CHECK(s == (sum_before == 0 ? Status::domain_error : Status::ok));
+      if (s != Status::ok) FUZZ_CHECK(unchanged());
+      break;
+    }
+    case 5: {
+      const std::int32_t ess = effective_sample_size(g_filter);
+      FUZZ_CHECK(ess >= 0 && ess <= kParticleCount);
+      (void)needs_replacement(g_filter);
+      FUZZ_CHECK(unchanged());
+      break;
+    }
+    case 6: check_estimate(); break;
+    case 7: check_step(in, ok_params); break;
+    case 8: check_draw(in); break;
+    case 9: check_likelihood(in); break;
+    default: check_unnamed_reset(in, params); break;
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::Input in(data, size);
   const FilterParams params = params_from(&in);
   const bool params_ok = check_filter_params(params) == Status::ok;
-
-  // The filter: uniform, Gaussian, or every particle raw.
-  const std::uint8_t init = in.u8();
-  if (init < 96) {
-    const Status s = init_uniform(in.u32(), params, &g_filter);
-    FUZZ_CHECK(s == (params_ok ? Status::ok : Status::invalid_argument));
-    if (s != Status::ok) return 0;
-  } else if (init < 192) {
-    const Pose mean = pose_from(&in);
-    const Status s = init_gaussian(in.u32(), params, mean, in.in(0, 2000 * kMmOne), in.in(0, 180 * kQ16One), &g_filter);
-    FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::invalid_argument}));
-    if (s != Status::ok) return 0;
-  } else {
-    const bool zero_weights = init >= 250;
-    for (Particle& p : g_filter.particles) {
-      p.pose = Pose{in.i32(), in.i32(), Angle{in.u32()}};
-      p.weight = zero_weights ? 0 : in.u32() % (kWeightTotal / kParticleCount + 1);
-    }
-    rng_seed(in.u32(), &g_filter.rng);
-    g_filter.params = params;
-    g_filter.resets = 0;
-  }
-
-  for (int op = 0; op < 6 && in.left() > 0; ++op) {
-    g_before = g_filter;
-    const std::uint64_t sum_before = weight_sum();
-    const bool ok_params = check_filter_params(g_filter.params) == Status::ok;
-    switch (in.u8() % 11) {
-      case 0: {
-        const Odometry o{in.in(-1100 * kMmOne, 1100 * kMmOne), in.in(-1100 * kMmOne, 1100 * kMmOne), Angle{in.u32()}};
-        const Status s = predict(o, &g_filter);
-        FUZZ_CHECK(s == (odometry_in_range(o) ? Status::ok : Status::invalid_argument));
-        if (s != Status::ok) {
-          FUZZ_CHECK(unchanged());
-          break;
-        }
-        for (const Particle& p : g_filter.particles) {
-          FUZZ_CHECK(p.pose.x >= -kPoseLimit && p.pose.x <= kPoseLimit && p.pose.y >= -kPoseLimit &&
-                     p.pose.y <= kPoseLimit);
-          FUZZ_CHECK(p.weight == g_before.particles[&p - g_filter.particles].weight);
-        }
-        break;
-      }
-      case 1: {
-        WeighResult w{};
-        const LineReading r = line_from(&in);
-        check_weigh(weigh_line(r, &g_filter, &g_workspace, &w), w, sum_before, false, ok_params);
-        std::int32_t replaced = -1;
-        const Status s = reset_from_line(r, w, &g_filter, &replaced);
-        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::out_of_range, Status::invalid_argument}));
-        FUZZ_CHECK(s == Status::invalid_argument || (replaced >= 0 && replaced <= kParticleCount));
-        break;
-      }
-      case 2: {
-        WeighResult w{};
-        const LandmarkReading r = landmark_from(&in);
-        check_weigh(weigh_landmark(r, &g_filter, &g_workspace, &w), w, sum_before, true, ok_params);
-        std::int32_t replaced = -1;
-        const Status s = reset_from_landmark(r, w, &g_filter, &replaced);
-        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::out_of_range, Status::invalid_argument}));
-        FUZZ_CHECK(s == Status::invalid_argument || (replaced >= 0 && replaced <= kParticleCount));
-        break;
-      }
-      case 3: {
-        const Status s = normalize_weights(&g_filter);
-        FUZZ_CHECK(s == (sum_before == 0 ? Status::domain_error : Status::ok));
-        if (s != Status::ok) {
-          FUZZ_CHECK(unchanged());
-        } else {
-          const std::uint64_t sum = weight_sum();
-          FUZZ_CHECK(sum <= kWeightTotal && sum + 2 * kParticleCount >= kWeightTotal);
-        }
-        break;
-      }
-      case 4: {
-        const Status s = replace_particles(&g_filter, &g_workspace);
-        FUZZ_CHECK(s == (sum_before == 0 ? Status::domain_error : Status::ok));
-        if (s != Status::ok) FUZZ_CHECK(unchanged());
-        break;
-      }
-      case 5: {
-        const std::int32_t ess = effective_sample_size(g_filter);
-        FUZZ_CHECK(ess >= 0 && ess <= kParticleCount);
-        (void)needs_replacement(g_filter);
-        FUZZ_CHECK(unchanged());
-        break;
-      }
-      case 6: {
-        PoseEstimate e{};
-        const Status s = estimate_pose(g_filter, &e);
-        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::domain_error}));
-        FUZZ_CHECK(unchanged());
-        if (s != Status::ok) break;
-        mm_q4 x0 = kPoseLimit, x1 = -kPoseLimit, y0 = kPoseLimit, y1 = -kPoseLimit;
-        for (const Particle& p : g_filter.particles) {
-          if (p.weight == 0) continue;
-          const mm_q4 x = clamp_to_pose_limit(p.pose.x), y = clamp_to_pose_limit(p.pose.y);
-          x0 = x < x0 ? x : x0, x1 = x > x1 ? x : x1, y0 = y < y0 ? y : y0, y1 = y > y1 ? y : y1;
-        }
-        FUZZ_CHECK(e.mean.x >= x0 - 1 && e.mean.x <= x1 + 1 && e.mean.y >= y0 - 1 && e.mean.y <= y1 + 1);
-        FUZZ_CHECK(e.sd_x >= 0 && e.sd_y >= 0 && e.sd_theta_deg_q16 >= 0 && e.sd_theta_deg_q16 <= 180 * kQ16One);
-        break;
-      }
-      case 7: {
-        StepReadings r{};
-        r.line_count = in.in(0, kMaxReadings);
-        for (int k = 0; k < kMaxReadings; ++k) r.lines[k] = line_from(&in);
-        r.landmark_count = in.in(0, kMaxReadings);
-        for (int k = 0; k < kMaxReadings; ++k) r.landmarks[k] = landmark_from(&in);
-        const Odometry o{in.in(-1000 * kMmOne, 1000 * kMmOne), in.in(-1000 * kMmOne, 1000 * kMmOne), Angle{in.u32()}};
-        StepResult out{};
-        const Status s = srl_step(o, r, &g_filter, &g_workspace, &out);
-        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::domain_error, Status::invalid_argument}));
-        const bool valid = ok_params && check_step_readings(r, g_filter.params) == Status::ok && odometry_in_range(o);
-        FUZZ_CHECK((s == Status::invalid_argument) == !valid);
-        if (s == Status::invalid_argument) {
-          FUZZ_CHECK(unchanged());
-          break;
-        }
-        FUZZ_CHECK(out.replaced >= 0 && out.replaced <= kParticleCount * (r.line_count + r.landmark_count));
-        FUZZ_CHECK(out.rejected >= 0 && out.rejected <= r.line_count + r.landmark_count);
-        FUZZ_CHECK(g_filter.resets == g_before.resets + out.replaced);
-        break;
-      }
-      case 8: {
-        Pose p{0x1234, 0x5678, Angle{9}};
-        Rng rng = g_filter.rng;
-        const std::int32_t attempts = in.in(-2, 70);
-        const Status s = in.u8() % 2 ? draw_from_line(line_from(&in), attempts, &rng, &p)
-                                     : draw_from_landmark(landmark_from(&in), g_filter.params, attempts, &rng, &p);
-        FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::out_of_range, Status::invalid_argument}));
-        FUZZ_CHECK(s == Status::invalid_argument || (attempts >= 1 && attempts <= kMaxDrawAttempts));
-        if (s != Status::ok) FUZZ_CHECK(p.x == 0x1234 && p.y == 0x5678 && p.theta.bam == 9);
-        if (s == Status::ok) FUZZ_CHECK(inside_field(p.x, p.y));
-        break;
-      }
-      case 9: {  // one pose's likelihood against the double reference
-        const Pose pose = pose_from(&in);
-        const LineReading r = line_from(&in);
-        likelihood_q31 l = 0xDEADBEEFu;
-        const Status s = line_likelihood(pose, r, &l);
-        const bool named = (r.kind == LineKind::wall || r.kind == LineKind::line || r.kind == LineKind::unknown) &&
-                           r.lambda >= 0;  // the documented refusals: a kind with no name, lambda < 0
-        FUZZ_CHECK(s == (named ? Status::ok : Status::invalid_argument));
-        if (s != Status::ok) {
-          FUZZ_CHECK(l == 0xDEADBEEFu);
-          break;
-        }
-        // The core takes eq. 4.3.12-4.3.13's sd at the predicted distance from
-        // a table that ends at 4096 mm (clamped beyond: localization.md): the
-        // bound holds where every candidate is nearer (a fuzz finding, from a
-        // pose 6.9 m off the field).
-        const ref::LineReadingD rd = ref::from_core(r);
-        const ref::PoseD pd = ref::from_core(pose);
-        bool within_table = true;
-        const int first = r.kind == LineKind::line ? 8 : 0;
-        const int count = r.kind == LineKind::wall ? 8 : r.kind == LineKind::line ? 3 : kFieldLineCount;
-        for (int j = first; j < first + count; ++j) within_table = within_table && ref::line_candidate(pd, j).lambda_j <= 4096;
-        if (!within_table) break;
-        // The core rounds each predicted distance lambda_j to 1/16 mm, and near
-        // a wall, where sigma_lambda is 10 mm, that moves a density by a few
-        // 1e-3 of the best (a fuzz finding: 2.8e-3 at lambda 237 mm). So the
-        // reference is taken over the pose and its neighbours on the 1/16 mm
-        // grid, and the core must lie within that band, widened by the
-        // differential test's 2e-3 of the best (measured on poses inside the
-        // field; outside it the fuzzer found 3.1e-3, 650 mm beyond a wall:
-        // 1e-2 there). docs/reliability.md.
-        double lo = 1e300, hi = -1e300;
-        for (int dx = -1; dx <= 1; ++dx) {
-          for (int dy = -1; dy <= 1; ++dy) {
-            const ref::PoseD q{pd.x + dx / 16.0, pd.y + dy / 16.0, pd.theta};
-            const double v = ref::line_likelihood(q, rd) * ref::kLikelihoodScale;
-            lo = v < lo ? v : lo;
-            hi = v > hi ? v : hi;
-          }
-        }
-        const double best = ref::line_best(rd) * ref::kLikelihoodScale;
-        const double slack = (inside_field(pose.x, pose.y) ? 2e-3 : 1e-2) * best + 2;
-        FUZZ_CHECK(l >= lo - slack && l <= hi + slack);
-        break;
-      }
-      default: {  // a reset rule with no name: the resets refuse, and change nothing
-        g_filter.params.line_reset = static_cast<ResetRule>(3 + in.u8() % 200);
-        g_before = g_filter;
-        const WeighResult w{in.u32(), in.u32(), in.in(0, kParticleCount)};
-        std::int32_t replaced = -7;
-        FUZZ_CHECK(reset_from_line(line_from(&in), w, &g_filter, &replaced) == Status::invalid_argument);
-        FUZZ_CHECK(reset_from_landmark(landmark_from(&in), w, &g_filter, &replaced) == Status::invalid_argument);
-        FUZZ_CHECK(unchanged() && replaced == -7);
-        g_filter.params = params;
-        break;
-      }
-    }
-  }
+  if (!init_filter(&in, params, params_ok)) return 0;
+  for (int op = 0; op < 6 && in.left() > 0; ++op) check_operation(&in, params);
   return 0;
 }
