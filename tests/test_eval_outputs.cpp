@@ -12,6 +12,7 @@
 #include "eval/return_experiment.hpp"
 #include "eval/stats.hpp"
 #include "eval/table.hpp"
+#include "host/camera_state.hpp"
 #include "host/json.hpp"
 
 namespace turf {
@@ -50,6 +51,32 @@ TEST(HostJson, MembersAndNumbersAsTheFilesHaveThem) {
   // Insertion order kept; NaN as null; bytes that are not UTF-8 replaced, not thrown.
   const Json out = {{"z", 1}, {"a", std::nan("")}, {"m", std::string("a\xff")}};
   EXPECT_EQ(host::dump_json(out), "{\"z\":1,\"a\":null,\"m\":\"a\xef\xbf\xbd\"}");
+}
+
+TEST(HostCameraState, UnitsToTheCoresFormatsOrARefusal) {
+  Angle a{0};
+  EXPECT_TRUE(host::degrees_to_angle(-15, &a));
+  EXPECT_EQ(angle_to_deg_q16(a), -15 * 65536);
+  EXPECT_FALSE(host::degrees_to_angle(32768, &a));
+  EXPECT_FALSE(host::degrees_to_angle(std::nan(""), &a));
+  std::int32_t q16 = 7;
+  EXPECT_TRUE(host::degrees_to_q16(0.5 / 65536, &q16));  // ties round up
+  EXPECT_EQ(q16, 1);
+  mm_q4 mm = 0;
+  EXPECT_TRUE(host::millimetres_to_q4(-1.0 / 32, &mm));
+  EXPECT_EQ(mm, 0);
+  host::CameraState s{-15, 0, 0, {{80, 75, 125}}};
+  HeadAngles head{};
+  LegHeights legs{};
+  const char* why = nullptr;
+  EXPECT_TRUE(host::to_core_camera(s, &head, &legs, &why));
+  EXPECT_EQ(legs.h3, 125 * kMmOne);
+  s.legs_mm[1] = 1e12;
+  EXPECT_FALSE(host::to_core_camera(s, &head, &legs, &why));
+  EXPECT_STREQ(why, "leg heights out of range");
+  EXPECT_EQ(host::leg_heights(s).h2, 0);                      // what does not fit is zero ...
+  EXPECT_EQ(host::leg_heights(s).h1, 80 * kMmOne);            // ... the rest converted
+  EXPECT_EQ(angle_to_deg_q16(host::head_angles(s).tilt), -15 * 65536);
 }
 
 TEST(EvalStats, StatisticsAndTheirFormats) {

@@ -47,18 +47,21 @@ bool to_core_camera(const CameraState& s, HeadAngles* head, LegHeights* legs, co
   return true;
 }
 
+// (A conversion that fails writes nothing: the zero stays.)
 HeadAngles head_angles(const CameraState& s) {
   HeadAngles head{};
-  LegHeights legs{};
-  const char* why = nullptr;
-  return to_core_camera(s, &head, &legs, &why) ? head : HeadAngles{};
+  (void)degrees_to_angle(s.tilt_deg, &head.tilt);
+  (void)degrees_to_angle(s.pan_deg, &head.pan);
+  (void)degrees_to_angle(s.roll_deg, &head.roll);
+  return head;
 }
 
 LegHeights leg_heights(const CameraState& s) {
-  HeadAngles head{};
   LegHeights legs{};
-  const char* why = nullptr;
-  return to_core_camera(s, &head, &legs, &why) ? legs : LegHeights{};
+  (void)millimetres_to_q4(s.legs_mm[0], &legs.h1);
+  (void)millimetres_to_q4(s.legs_mm[1], &legs.h2);
+  (void)millimetres_to_q4(s.legs_mm[2], &legs.h3);
+  return legs;
 }
 
 }  // namespace host

@@ -28,8 +28,8 @@ bool millimetres_to_q4(double mm, mm_q4* out);   // 1/16 mm
 
 // The state in the core's formats; false (with a message) when a value does not fit.
 bool to_core_camera(const CameraState& state, HeadAngles* head, LegHeights* legs, const char** error);
-// The same for states known to fit (the simulator's own): a value that does
-// not fit gives zero.
+// The same for states known to fit (the simulator's own): each value that
+// does not fit gives zero (which the core refuses: a leg of 0 mm).
 HeadAngles head_angles(const CameraState& state);
 LegHeights leg_heights(const CameraState& state);
 
