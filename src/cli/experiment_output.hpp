@@ -3,6 +3,7 @@
 #ifndef TURF_CLI_EXPERIMENT_OUTPUT_HPP
 #define TURF_CLI_EXPERIMENT_OUTPUT_HPP
 
+#include <memory>
 #include <string>
 
 #include "cli/command.hpp"
@@ -30,17 +31,39 @@ int emit(const ExperimentOutputOptions& o, const ExperimentOutputs& out);
 // --actual-camera: the side file's truth.camera instead of the robot's reading (a diagnostic).
 void add_camera_source_flag(CLI::App* app, eval::CameraSource* source);
 
-// Runs a corpus experiment and emits what it measured in the asked form.
+// A corpus experiment's command: what it runs and prints, and its help.
 template <typename Options, typename Experiment>
-int run_and_emit(const Options& options, const ExperimentOutputOptions& output,
-                 bool (*run)(const Options&, Experiment*, eval::Failure*), Json (*json)(const Experiment&),
-                 std::string (*markdown)(const Experiment&), std::string (*csv)(const Experiment&),
-                 std::string (*observations)(const Experiment&)) {
-  Experiment e;
-  eval::Failure f;
-  if (!run(options, &e, &f)) return fail(f);
-  return emit(output, {[&] { return json(e); }, [&] { return markdown(e); }, [&] { return csv(e); },
-                       [&] { return observations(e); }});
+struct CorpusExperiment {
+  bool (*run)(const Options&, Experiment*, eval::Failure*);
+  Json (*json)(const Experiment&);
+  std::string (*markdown)(const Experiment&);
+  std::string (*csv)(const Experiment&);
+  std::string (*observations)(const Experiment&);
+  const char* csv_help;
+  const char* observations_help;
+  const char* footer;
+};
+
+// Adds --csv, --observations, --markdown, --actual-camera and the footer to
+// `app`, whose action runs the experiment with *options and emits what it
+// measured in the asked form.
+template <typename Options, typename Experiment>
+void add_corpus_experiment(CLI::App* app, int* exit_status, std::shared_ptr<Options> options,
+                           const CorpusExperiment<Options, Experiment>& e) {
+  auto output = std::make_shared<ExperimentOutputOptions>();
+  add_experiment_output_options(app, output.get(), e.csv_help, e.observations_help);
+  add_camera_source_flag(app, &options->camera);
+  app->footer(e.footer);
+  app->callback([options, output, e, exit_status] {
+    Experiment result;
+    eval::Failure f;
+    if (!e.run(*options, &result, &f)) {
+      *exit_status = fail(f);
+      return;
+    }
+    *exit_status = emit(*output, {[&] { return e.json(result); }, [&] { return e.markdown(result); },
+                                  [&] { return e.csv(result); }, [&] { return e.observations(result); }});
+  });
 }
 
 }  // namespace cli

@@ -33,7 +33,19 @@ struct Worst {
       at = describe();
     }
   }
+  // An exact function's point: right or a mismatch.
+  template <class Describe>
+  void see_exact(bool exact, Describe describe) {
+    if (!exact) ++mismatches;
+    see(exact ? 0.0 : 1.0, describe);
+  }
 };
+
+// A rounded division's result against the exact one: the value when it fits
+// int32, overflow when it does not.
+bool rounded_as_expected(Status s, std::int32_t got, std::int64_t want) {
+  return want >= INT32_MIN && want <= INT32_MAX ? s == Status::ok && got == want : s == Status::overflow;
+}
 
 Accuracy make(const char* function, const char* unit, const Worst& w, double promised, double required) {
   return Accuracy{function, unit, w.points, w.value, w.at, promised, required, w.mismatches};
@@ -111,8 +123,7 @@ Accuracy isqrt64_accuracy() {
     const std::uint64_t r = isqrt64(n);
     // r^2 <= n < (r + 1)^2, exactly; (r + 1)^2 = 2^64 when r = 2^32 - 1.
     const bool exact = r * r <= n && (r == 0xFFFFFFFFu || (r + 1) * (r + 1) > n);
-    if (!exact) ++w.mismatches;
-    w.see(exact ? 0.0 : 1.0, [&] { return format("n %llu", static_cast<unsigned long long>(n)); });
+    w.see_exact(exact, [&] { return format("n %llu", static_cast<unsigned long long>(n)); });
   }
   return make("isqrt64", "integer", w, 0.0, 0.0);
 }
@@ -135,8 +146,7 @@ Accuracy udiv64_32_accuracy() {
     const Status s = udiv64_32(d.num, d.den, &q, &r);
     // Exact iff num = q * den + r with r < den (all in 64 bits: no overflow).
     const bool exact = s == Status::ok && r < d.den && std::uint64_t{q} * d.den + r == d.num;
-    if (!exact) ++w.mismatches;
-    w.see(exact ? 0.0 : 1.0, [&] { return format("num %llu, den %u", static_cast<unsigned long long>(d.num), static_cast<unsigned>(d.den)); });
+    w.see_exact(exact, [&] { return format("num %llu, den %u", static_cast<unsigned long long>(d.num), static_cast<unsigned>(d.den)); });
   }
   return make("udiv64_32", "integer", w, 0.0, 0.0);
 }
@@ -158,10 +168,7 @@ Accuracy div_round_accuracy() {
     const std::int64_t top = 2 * n + den, bottom = 2 * den;
     std::int64_t want = top / bottom;
     if (top % bottom != 0 && top < 0) --want;  // floor, not truncation
-    const bool fits = want >= INT32_MIN && want <= INT32_MAX;
-    const bool exact = fits ? (s == Status::ok && got == want) : s == Status::overflow;
-    if (!exact) ++w.mismatches;
-    w.see(exact ? 0.0 : 1.0, [&] { return format("num %d, den %d, frac_bits %d", static_cast<int>(d.num), static_cast<int>(d.den), d.frac_bits); });
+    w.see_exact(rounded_as_expected(s, got, want), [&] { return format("num %d, den %d, frac_bits %d", static_cast<int>(d.num), static_cast<int>(d.den), d.frac_bits); });
   }
   return make("div_round", "integer", w, 0.0, 0.0);
 }
@@ -183,10 +190,7 @@ Accuracy div64_round_accuracy() {
     for (std::int64_t q = q0 - 1; q <= q0 + 1; ++q) {
       if (rounds_to(q)) want = q;
     }
-    const bool fits = want >= INT32_MIN && want <= INT32_MAX;
-    const bool exact = fits ? (s == Status::ok && got == want) : s == Status::overflow;
-    if (!exact) ++w.mismatches;
-    w.see(exact ? 0.0 : 1.0, [&] {
+    w.see_exact(rounded_as_expected(s, got, want), [&] {
       return format("num %lld, den %d", static_cast<long long>(d.num), static_cast<int>(d.den));
     });
   }
