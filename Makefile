@@ -25,6 +25,9 @@
 
 .DEFAULT_GOAL := all
 SHELL := /bin/bash
+# Builds run on every core (a -j on the command line wins); the checks of
+# `make test` still run one after the other, in its one recipe.
+MAKEFLAGS += -j$(shell nproc)
 ARCHS := host mipsel mips asan fuzz
 # The test suite runs on these (fuzz builds only the fuzz targets).
 TEST_ARCHS := host mipsel mips asan
