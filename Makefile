@@ -37,9 +37,12 @@ GTEST_DIR := /usr/src/googletest/googletest
 CXXSTD := -std=c++17
 WARNINGS := -Wall -Wextra -Wconversion -Wshadow -Wdouble-promotion -Werror
 # The embedded core: integers only, no exceptions, no RTTI, no unwind tables;
-# no memset/memcpy calls made up from loops (it calls nothing outside itself).
+# no memset/memcpy calls made up from loops (it calls nothing outside itself);
+# a section a function and a datum, so that a program linked with
+# --gc-sections keeps only what it calls (docs/embedding.md, "Code").
 CORE_CXXFLAGS := $(CXXSTD) -O2 $(WARNINGS) -fno-exceptions -fno-rtti \
-  -fno-asynchronous-unwind-tables -fno-threadsafe-statics -fno-tree-loop-distribute-patterns -Iinclude -Isrc
+  -fno-asynchronous-unwind-tables -fno-threadsafe-statics -fno-tree-loop-distribute-patterns \
+  -ffunction-sections -fdata-sections -Iinclude -Isrc
 # Everything else (reference, tests, CLI, benchmarks): the standard library allowed.
 SIDE_CXXFLAGS := $(CXXSTD) -O2 $(WARNINGS) -Iinclude -Isrc -isystem $(GTEST_DIR)/include
 GTEST_CXXFLAGS := $(CXXSTD) -O2 -isystem $(GTEST_DIR)/include -I$(GTEST_DIR)
@@ -149,7 +152,7 @@ build/$(1)/src/target/%.o: src/target/%.cpp $$(FLAG_FILES_$(1)) | $(call setup_f
 	@mkdir -p $$(@D)
 	$$(CXX_$(1)) $$(TARGET_FLAGS_$(1)) $$(FIRMWARE_CXXFLAGS) -MMD -MP -c $$< -o $$@
 build/$(1)/turf_firmware: $(call objs,$(1),$(FIRMWARE_SRC)) build/$(1)/libturf.a
-	$$(CC_$(1)) $$(TARGET_FLAGS_$(1)) -o $$@ $$^ $$(LDFLAGS_$(1)) -Wl,-Map=$$@.map
+	$$(CC_$(1)) $$(TARGET_FLAGS_$(1)) -o $$@ $$^ $$(LDFLAGS_$(1)) -Wl,--gc-sections -Wl,-Map=$$@.map
 -include $(patsubst %.o,%.d,$(call objs,$(1),$(FIRMWARE_SRC)))
 endef
 $(foreach a,host mipsel mips,$(eval $(call firmware_rules,$(a))))
@@ -281,6 +284,9 @@ LINES_REF_STRIDE := 100
 # The robot step: every ROBOTS_STRIDE-th corpus frame and every frame in
 # which the core finds a robot (bench/robots_cycles; about 30 s traced).
 ROBOTS_STRIDE := 10
+# The landmark step: every LANDMARKS_STRIDE-th corpus frame and every frame in
+# which the core finds a landmark (bench/landmarks_cycles; about 30 s traced).
+LANDMARKS_STRIDE := 10
 
 # One call a frame: every FRAME_STRIDE-th corpus frame, with the library's
 # line reset and with none (about 1.5 min each traced).
@@ -295,6 +301,8 @@ cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/c
 	@bench/lines_cycles build/mipsel/cycle_harness build/corpus.pack $(LINES_CORE_STRIDE) $(LINES_REF_STRIDE)
 	@echo "== VR4300 cycles per call of the robot step (build/corpus.pack; bench/robots_cycles)"
 	@bench/robots_cycles build/mipsel/cycle_harness build/corpus.pack $(ROBOTS_STRIDE)
+	@echo "== VR4300 cycles per call of the landmark step (build/corpus.pack; bench/landmarks_cycles)"
+	@bench/landmarks_cycles build/mipsel/cycle_harness build/corpus.pack $(LANDMARKS_STRIDE)
 	@echo "== VR4300 cycles per call of the localization step and its stages (SRL states; bench/srl_cycles)"
 	@bench/srl_cycles build/mipsel/cycle_harness
 	@echo "== VR4300 cycles of one call a frame, process_frame, and its stages (build/mipsel/turf_firmware; bench/frame_cycles)"

@@ -7,7 +7,6 @@
 // from `make cycles`.
 #include <benchmark/benchmark.h>
 
-#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -48,21 +47,18 @@ struct Corpus {
 const Corpus& corpus() {
   static const Corpus c = [] {
     Corpus out;
-    bench::FramePack pack;
-    if (!pack.open(kPackPath)) return out;
-    auto f = std::make_unique<bench::PackedFrame>();
     auto scratch = std::make_unique<EdgeWorkspace>();
     auto field = std::make_unique<FieldMask>();
-    for (std::uint32_t i = 0; i < pack.count(); i += kFrameStride) {
+    const auto keep = [&](std::uint32_t, const bench::PackedFrame& f, const CameraModel& model,
+                          const CameraTransform& transform) {
       auto cf = std::make_unique<CorpusFrame>();
-      if (!pack.read(i, f.get()) || make_camera_model(kErs1100Camera, f->kind, &cf->model) != Status::ok ||
-          camera_transform(kErs1100, f->head(), f->legs, &cf->transform) != Status::ok ||
-          make_field_mask(f->frame, field.get()) != Status::ok ||
-          extract_edge_points(f->frame, *field, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok) {
-        std::fprintf(stderr, "%s: frame %u unusable\n", kPackPath, i);
-        return out;
+      if (make_field_mask(f.frame, field.get()) != Status::ok ||
+          extract_edge_points(f.frame, *field, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok) {
+        return false;
       }
-      cf->frame = f->frame;
+      cf->frame = f.frame;
+      cf->model = model;
+      cf->transform = transform;
       out.points += cf->points.count;
       out.ref_points.push_back(ref::from_core(cf->points));
 #if defined(TURF_BENCH_OPENCV)
@@ -74,8 +70,9 @@ const Corpus& corpus() {
       }
 #endif
       out.frames.push_back(std::move(cf));
-    }
-    out.ok = !out.frames.empty();
+      return true;
+    };
+    out.ok = bench::read_corpus(kPackPath, kFrameStride, keep) && !out.frames.empty();
     return out;
   }();
   return c;

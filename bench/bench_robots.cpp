@@ -52,33 +52,30 @@ struct Corpus {
 const Corpus& corpus() {
   static const Corpus c = [] {
     Corpus out;
-    bench::FramePack pack;
-    if (!pack.open(kPackPath)) return out;
-    auto f = std::make_unique<bench::PackedFrame>();
     auto workspace = std::make_unique<RobotWorkspace>();
     auto result = std::make_unique<RobotResult>();
-    for (std::uint32_t i = 0; i < pack.count(); ++i) {
-      auto cf = std::make_unique<CorpusFrame>();
-      if (!pack.read(i, f.get()) || make_camera_model(kErs1100Camera, f->kind, &cf->model) != Status::ok ||
-          camera_transform(kErs1100, f->head(), f->legs, &cf->transform) != Status::ok ||
-          extract_robots(f->frame, cf->transform, cf->model, kDefaultFootRule, workspace.get(), result.get()) !=
-              Status::ok) {
-        std::fprintf(stderr, "%s: frame %u unusable\n", kPackPath, i);
-        return out;
+    const auto keep = [&](std::uint32_t i, const bench::PackedFrame& f, const CameraModel& model,
+                          const CameraTransform& transform) {
+      if (extract_robots(f.frame, transform, model, kDefaultFootRule, workspace.get(), result.get()) != Status::ok) {
+        return false;
       }
-      if (i % kFrameStride != 0 && result->count == 0) continue;
-      if (image_tilt(cf->transform, &cf->phi) != Status::ok || median_filter(f->frame, &cf->planes) != Status::ok ||
+      if (i % kFrameStride != 0 && result->count == 0) return true;
+      auto cf = std::make_unique<CorpusFrame>();
+      cf->model = model;
+      cf->transform = transform;
+      if (image_tilt(cf->transform, &cf->phi) != Status::ok || median_filter(f.frame, &cf->planes) != Status::ok ||
           find_stickers(cf->planes, &workspace->stickers, &cf->blobs) != Status::ok) {
         std::fprintf(stderr, "%s: frame %u: no image tilt\n", kPackPath, i);
-        return out;
+        return false;
       }
-      cf->frame = f->frame;
+      cf->frame = f.frame;
       cf->phi_deg = cf->phi.signed_bam() * (360.0 / 4294967296.0);
       out.searches += cf->blobs.count;
       out.ref_planes.push_back(ref::from_core(cf->planes));
       out.frames.push_back(std::move(cf));
-    }
-    out.ok = !out.frames.empty();
+      return true;
+    };
+    out.ok = bench::read_corpus(kPackPath, 1, keep) && !out.frames.empty();
     return out;
   }();
   return c;

@@ -22,6 +22,13 @@
 //   robots_count   no measurement: prints "INDEX ROBOTS SEARCHES" per frame
 //                  (SEARCHES: search_foot calls, 0 when image_tilt fails)
 //
+// cycle_harness MODE PACK [STRIDE | @LIST]: the landmark step
+// (turf/landmarks.hpp) over the frames as for the robot step:
+//   landmarks        turf::extract_landmarks (its stages are the functions it calls)
+//   landmarks_count  no measurement: prints "INDEX SIGHTINGS USABLE TILT_OK BLOBS"
+//                    per frame (SIGHTINGS: measure_landmark calls; TILT_OK 1 when
+//                    image_tilt succeeds, i.e. pair_landmarks is called)
+//
 // cycle_harness srl_list|srl_stages|srl_steps STATES: Sensor Resetting
 // Localization (turf/localization.hpp, kDefaultFilterParams) on realistic
 // filter states (bench/srl_cycles; docs/performance.md):
@@ -160,18 +167,21 @@ int main(int argc, char** argv) {
     return status < 0 ? 2 : status;
   }
   const bool robots = argc >= 2 && std::strncmp(argv[1], "robots", 6) == 0;
+  const bool landmarks = argc >= 2 && std::strncmp(argv[1], "landmarks", 9) == 0;
+  const bool listed = robots || landmarks;  // the modes that take @LIST
   const bool pack_mode =
-      robots || (argc >= 2 && (std::strncmp(argv[1], "lines", 5) == 0 || std::strncmp(argv[1], "ref_", 4) == 0));
+      listed || (argc >= 2 && (std::strncmp(argv[1], "lines", 5) == 0 || std::strncmp(argv[1], "ref_", 4) == 0));
   const int stride_arg = pack_mode ? 3 : 2;
   if (argc < stride_arg || argc > stride_arg + 1) {
     std::fprintf(stderr,
                  "usage: cycle_harness FUNCTION [STRIDE]\n"
                  "       cycle_harness lines|ref_table|ref_libm|lines_points PACK [STRIDE]\n"
                  "       cycle_harness robots|robots_count PACK [STRIDE | @LIST]\n"
+                 "       cycle_harness landmarks|landmarks_count PACK [STRIDE | @LIST]\n"
                  "       cycle_harness srl_list|srl_stages|srl_steps STATES\n");
     return 2;
   }
-  const char* list = robots && argc == stride_arg + 1 && argv[stride_arg][0] == '@' ? argv[stride_arg] + 1 : nullptr;
+  const char* list = listed && argc == stride_arg + 1 && argv[stride_arg][0] == '@' ? argv[stride_arg] + 1 : nullptr;
   const long stride =
       argc == stride_arg + 1 && list == nullptr ? std::strtol(argv[stride_arg], nullptr, 10) : 1;
   if (stride < 1) {
@@ -179,8 +189,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (pack_mode) {
-    const int status = robots ? bench::run_robots(argv[1], argv[2], static_cast<std::uint32_t>(stride), list)
-                              : bench::run_lines(argv[1], argv[2], static_cast<std::uint32_t>(stride));
+    const auto n = static_cast<std::uint32_t>(stride);
+    const int status = robots      ? bench::run_robots(argv[1], argv[2], n, list)
+                       : landmarks ? bench::run_landmarks(argv[1], argv[2], n, list)
+                                   : bench::run_lines(argv[1], argv[2], n);
     if (status < 0) std::fprintf(stderr, "cycle_harness: unknown mode '%s'\n", argv[1]);
     return status < 0 ? 2 : status;
   }

@@ -13,11 +13,13 @@ namespace bench {
 extern volatile std::int32_t g_sink;  // keeps the results alive
 
 // A mode over a frame pack: the wall/line step (lines, ref_table, ref_libm,
-// lines_points) and the robot step (robots, robots_count; `list`, null: every
-// `stride`-th frame, else a file of frame indices). 0, 1 on an error, -1 when
-// `mode` is not one of theirs.
+// lines_points), the robot step (robots, robots_count) and the landmark step
+// (landmarks, landmarks_count; for both, `list`, null: every `stride`-th
+// frame, else a file of frame indices). 0, 1 on an error, -1 when `mode` is
+// not one of theirs.
 int run_lines(const char* mode, const char* pack_path, std::uint32_t stride);
 int run_robots(const char* mode, const char* pack_path, std::uint32_t stride, const char* list);
+int run_landmarks(const char* mode, const char* pack_path, std::uint32_t stride, const char* list);
 
 // srl_list, srl_stages, srl_steps on the states in the file at `path`; the
 // same return values.

@@ -1,5 +1,5 @@
-// The cycle harness's frame-pack modes: the wall/line step and the robot step
-// over the frames of build/corpus.pack (usage: bench/cycle_harness.cpp).
+// The cycle harness's frame-pack modes: the wall/line step, the robot step and
+// the landmark step over the frames of build/corpus.pack (usage: bench/cycle_harness.cpp).
 #include <cstdio>
 #include <cstring>
 
@@ -7,6 +7,7 @@
 #include "frame_pack.hpp"
 #include "reference/lines.hpp"
 #include "turf/camera.hpp"
+#include "turf/landmarks.hpp"
 #include "turf/lines.hpp"
 #include "turf/robots.hpp"
 
@@ -55,11 +56,27 @@ int run_lines(const char* mode, const char* pack_path, std::uint32_t stride) {
   return 0;
 }
 
-// The robot step over a frame pack (usage: the top of bench/cycle_harness.cpp).
-// `list` (null: every `stride`-th frame) names a file of frame indices.
-int run_robots(const char* mode, const char* pack_path, std::uint32_t stride, const char* list) {
-  const bool count = std::strcmp(mode, "robots_count") == 0;
-  if (!count && std::strcmp(mode, "robots") != 0) return -1;
+namespace {
+
+// One frame of a step's mode, with its camera; `count` in the _count mode.
+struct StepFrame {
+  bool count;
+  std::uint32_t index;
+  const Frame& frame;
+  const CameraModel& model;
+  const CameraTransform& transform;
+};
+
+// The modes `name` and `name`_count of a step (else -1): calls step(StepFrame)
+// for every `stride`-th frame of the pack or (list not null) for the frames
+// listed in the file `list`, the camera model and transform made first (a
+// frame without them is an error).
+template <typename Step>
+int over_frames(const char* mode, const char* name, const char* pack_path, std::uint32_t stride, const char* list,
+                Step step) {
+  const std::size_t length = std::strlen(name);
+  const bool count = std::strncmp(mode, name, length) == 0 && std::strcmp(mode + length, "_count") == 0;
+  if (!count && std::strcmp(mode, name) != 0) return -1;
   static bench::FramePack pack;
   if (!pack.open(pack_path)) return 1;
   std::FILE* indices = nullptr;
@@ -68,8 +85,6 @@ int run_robots(const char* mode, const char* pack_path, std::uint32_t stride, co
     return 1;
   }
   static bench::PackedFrame f;
-  static RobotWorkspace workspace;
-  static RobotResult result;
   int status = 0;
   for (std::uint32_t next = 0;; next += stride) {
     std::uint32_t i = next;
@@ -94,13 +109,41 @@ int run_robots(const char* mode, const char* pack_path, std::uint32_t stride, co
       status = 1;
       break;
     }
-    g_sink = static_cast<std::int32_t>(
-                 extract_robots(f.frame, transform, model, kDefaultFootRule, &workspace, &result)) +
-             result.count;
-    if (count) std::printf("%u %d %d\n", i, result.count, result.tilt == Status::ok ? result.count : 0);
+    step(StepFrame{count, i, f.frame, model, transform});
   }
   if (indices != nullptr) std::fclose(indices);
   return status;
+}
+
+}  // namespace
+
+// The robot step over a frame pack (usage: the top of bench/cycle_harness.cpp).
+// `list` (null: every `stride`-th frame) names a file of frame indices.
+int run_robots(const char* mode, const char* pack_path, std::uint32_t stride, const char* list) {
+  static RobotWorkspace workspace;
+  static RobotResult result;
+  const auto step = [](const StepFrame& f) {
+    g_sink = static_cast<std::int32_t>(
+                 extract_robots(f.frame, f.transform, f.model, kDefaultFootRule, &workspace, &result)) +
+             result.count;
+    if (f.count) std::printf("%u %d %d\n", f.index, result.count, result.tilt == Status::ok ? result.count : 0);
+  };
+  return over_frames(mode, "robots", pack_path, stride, list, step);
+}
+
+// The landmark step over a frame pack, as the robot step.
+int run_landmarks(const char* mode, const char* pack_path, std::uint32_t stride, const char* list) {
+  static ColourWorkspace workspace;
+  static LandmarkResult result;
+  const auto step = [](const StepFrame& f) {
+    const LandmarkSightings& s = result.sightings;
+    g_sink = static_cast<std::int32_t>(extract_landmarks(f.frame, f.transform, f.model, &workspace, &result)) + s.count;
+    if (!f.count) return;
+    int usable = 0;
+    for (int k = 0; k < s.count; ++k) usable += s.sightings[k].status == Status::ok ? 1 : 0;
+    std::printf("%u %d %d %d %d\n", f.index, s.count, usable, s.tilt == Status::ok ? 1 : 0, result.blobs.count);
+  };
+  return over_frames(mode, "landmarks", pack_path, stride, list, step);
 }
 
 }  // namespace bench

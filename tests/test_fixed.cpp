@@ -102,7 +102,10 @@ TEST(Status, EveryCodeHasADistinctName) {
                         Status::truncated_frame,
                         Status::no_segment,
                         Status::out_of_range,
-                        Status::degenerate_segment};
+                        Status::degenerate_segment,
+                        Status::clipped_by_border,
+                        Status::too_few_pixels,
+                        Status::bands_disagree};
   for (Status a : all) {
     ASSERT_NE(status_name(a), nullptr);
     for (Status b : all) {

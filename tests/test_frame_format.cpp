@@ -2,6 +2,8 @@
 // malformed file rejected with a message that says what is wrong.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -13,6 +15,13 @@
 
 namespace turf {
 namespace {
+
+// A file of this process's own in the working directory: the suites of
+// several builds run at once (toolchain/run-tests).
+std::string scratch(const std::string& stem, const std::string& extension) {
+  return stem + "_" + std::to_string(::getpid()) + extension;
+}
+
 
 Frame pattern() {
   Frame f{};
@@ -60,7 +69,7 @@ TEST(FrameFormat, HeaderMayBeReorderedAndCommented) {
 }
 
 TEST(FrameFormat, RoundTripThroughFiles) {
-  const std::string path = "turf_test_frame.pam";
+  const std::string path = scratch("turf_test_frame", ".pam");
   const Frame f = pattern();
   std::string error;
   ASSERT_TRUE(host::write_frame(path, f, &error)) << error;
@@ -128,7 +137,7 @@ TEST(FrameFormat, MalformedFramesAreRejectedWithAReason) {
 }
 
 TEST(FrameFormat, FileMessagesSayWhatIsWrong) {
-  const std::string path = "turf_test_bad.pam";
+  const std::string path = scratch("turf_test_bad", ".pam");
   {
     std::ofstream out(path, std::ios::binary);
     const std::string s = kGood + std::string(100, 'x');
@@ -145,7 +154,7 @@ TEST(FrameFormat, FileMessagesSayWhatIsWrong) {
 }
 
 TEST(FrameFormat, BadSideFilesAreRejectedWithAReason) {
-  const std::string path = "turf_test_side.json";
+  const std::string path = scratch("turf_test_side", ".json");
   const std::pair<const char*, const char*> cases[] = {
       {"{\"tilt_deg\": 1, \"pan_deg\": 2,, }", "bad JSON: line 1, column 30: syntax error while parsing object key"},
       {"{\"tilt_deg\": 1,\n \"pan_deg\": 2, \"roll_deg\": 3, \"legs_mm\": [1, 2, 3]", "bad JSON: line 2, column"},

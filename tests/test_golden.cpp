@@ -18,6 +18,7 @@
 #include "corpus_files.hpp"
 #include "reference/numerics_grid.hpp"
 #include "target/digest.hpp"
+#include "turf/landmarks.hpp"
 #include "turf/lines.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
@@ -93,6 +94,25 @@ std::uint64_t digest_tables() {
   return d.h;
 }
 
+// Every stride-th corpus frame with the core's camera model and the
+// transform of its reading; false when the corpus cannot be read.
+template <typename Visit>
+bool for_corpus_frames(std::size_t stride, Visit visit) {
+  std::vector<std::string> names;
+  std::string error;
+  if (!testing::corpus_names(testing::kCorpusDir, &names, &error)) return false;
+  auto file = std::make_unique<testing::CorpusFile>();
+  for (std::size_t i = 0; i < names.size(); i += stride) {
+    if (!testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) return false;
+    CameraModel model{};
+    CameraTransform t{};
+    (void)make_camera_model(kErs1100Camera, file->kind, &model);
+    (void)camera_transform(kErs1100, host::head_angles(file->reading), host::leg_heights(file->reading), &t);
+    visit(*file, model, t);
+  }
+  return true;
+}
+
 // The wall/line step over a fixed frame set: every 50th frame of the
 // rendered corpus (55 frames of every scenario), with the frames' own bytes
 // digested first so that a changed corpus is told apart from a changed core.
@@ -101,25 +121,17 @@ struct LineDigests {
 };
 
 LineDigests digest_line_frames() {
-  std::vector<std::string> names;
-  std::string error;
-  if (!testing::corpus_names(testing::kCorpusDir, &names, &error)) return LineDigests{0, 0};
   Digest frames, lines;
   auto w = std::make_unique<LineWorkspace>();
-  auto file = std::make_unique<testing::CorpusFile>();
-  for (std::size_t i = 0; i < names.size(); i += 50) {
-    if (!testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) return LineDigests{0, 0};
+  const bool read = for_corpus_frames(50, [&](const testing::CorpusFile& file, const CameraModel& model,
+                                              const CameraTransform& t) {
     for (int y = 0; y < kImageHeight; ++y) {
       for (int x = 0; x < kImageWidth; ++x) {
-        frames.add(static_cast<std::uint32_t>(file->frame.y[y][x] | file->frame.c[y][x] << 8));
+        frames.add(static_cast<std::uint32_t>(file.frame.y[y][x] | file.frame.c[y][x] << 8));
       }
     }
-    CameraModel model{};
-    CameraTransform t{};
-    (void)make_camera_model(kErs1100Camera, file->kind, &model);
-    (void)camera_transform(kErs1100, host::head_angles(file->reading), host::leg_heights(file->reading), &t);
     LineResult r{};
-    lines.add(static_cast<std::uint32_t>(extract_lines(file->frame, t, model, kDefaultLineParams, w.get(), &r)));
+    lines.add(static_cast<std::uint32_t>(extract_lines(file.frame, t, model, kDefaultLineParams, w.get(), &r)));
     const EdgePoints& p = w->points;
     lines.add(p.count);
     for (int k = 0; k < p.count; ++k) {
@@ -144,8 +156,8 @@ LineDigests digest_line_frames() {
       lines.add(o.zeta.bam);
       lines.add(static_cast<std::uint32_t>(o.status));
     }
-  }
-  return LineDigests{frames.h, lines.h};
+  });
+  return read ? LineDigests{frames.h, lines.h} : LineDigests{0, 0};
 }
 
 std::uint64_t digest_lines() { return digest_line_frames().lines; }
@@ -153,21 +165,13 @@ std::uint64_t digest_lines() { return digest_line_frames().lines; }
 // The robot step over the same frames: the filtered planes, the robots, every
 // search and both foot rules' observations.
 std::uint64_t digest_robots() {
-  std::vector<std::string> names;
-  std::string error;
-  if (!testing::corpus_names(testing::kCorpusDir, &names, &error)) return 0;
   Digest d;
   auto w = std::make_unique<RobotWorkspace>();
   auto r = std::make_unique<RobotResult>();
-  auto file = std::make_unique<testing::CorpusFile>();
-  for (std::size_t i = 0; i < names.size(); i += 50) {
-    if (!testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) return 0;
-    CameraModel model{};
-    CameraTransform t{};
-    (void)make_camera_model(kErs1100Camera, file->kind, &model);
-    (void)camera_transform(kErs1100, host::head_angles(file->reading), host::leg_heights(file->reading), &t);
+  const bool read = for_corpus_frames(50, [&](const testing::CorpusFile& file, const CameraModel& model,
+                                              const CameraTransform& t) {
     for (const FootRule rule : {FootRule::pixel, FootRule::edge}) {
-      d.add(static_cast<std::uint32_t>(extract_robots(file->frame, t, model, rule, w.get(), r.get())));
+      d.add(static_cast<std::uint32_t>(extract_robots(file.frame, t, model, rule, w.get(), r.get())));
       d.add(r->count);
       d.add(static_cast<std::uint32_t>(r->tilt));
       for (int k = 0; k < r->count; ++k) {
@@ -188,8 +192,38 @@ std::uint64_t digest_robots() {
     for (const auto& row : w->planes.c) {
       for (const std::uint8_t c : row) d.add(static_cast<std::uint32_t>(c));
     }
-  }
-  return d.h;
+  });
+  return read ? d.h : 0;
+}
+
+// The landmark step on every 10th corpus frame: blobs, pairs, axes, readings.
+std::uint64_t digest_landmarks() {
+  Digest d;
+  auto w = std::make_unique<ColourWorkspace>();
+  auto r = std::make_unique<LandmarkResult>();
+  const bool read = for_corpus_frames(10, [&](const testing::CorpusFile& file, const CameraModel& model,
+                                              const CameraTransform& t) {
+    d.add(static_cast<std::uint32_t>(extract_landmarks(file.frame, t, model, w.get(), r.get())));
+    d.add(r->blobs.count);
+    d.add(r->blobs.runs_dropped);
+    for (int k = 0; k < r->blobs.count; ++k) {
+      const ColourBlob& b = r->blobs.blobs[k];
+      for (const std::int32_t v : {static_cast<std::int32_t>(b.colour), b.pixels, b.x_min, b.y_max, b.sum_x, b.sum_yy,
+                                   b.sum_xy}) {
+        d.add(v);
+      }
+    }
+    d.add(static_cast<std::uint32_t>(r->sightings.tilt));
+    for (int k = 0; k < r->sightings.count; ++k) {
+      const LandmarkSighting& s = r->sightings.sightings[k];
+      for (const std::int32_t v : {s.landmark, s.top_x, s.top_y, s.bottom_x, s.bottom_y,
+                                   static_cast<std::int32_t>(s.status), s.reading.distance}) {
+        d.add(v);
+      }
+      d.add(s.reading.bearing.bam);
+    }
+  });
+  return read ? d.h : 0;
 }
 
 // Sensor Resetting Localization over a fixed run: a Gaussian start, 20
@@ -293,8 +327,9 @@ const Golden kGolden[] = {
     {"kHoughTrig", digest_tables, 0x67ccafcc9e2d799aull},
     {"extract_lines", digest_lines, 0x1930ed3e9b295de4ull},
     {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
+    {"extract_landmarks", digest_landmarks, 0x5782dea0b919ec47ull},
     {"srl", digest_srl, 0xc4c274adfbbd83dcull},
-    {"process_frame", digest_process_frame, 0x65b4317c1ec65336ull},
+    {"process_frame", digest_process_frame, 0xede2da9c41d2358eull},
 };
 
 // The corpus frames the extract_lines digest is over.

@@ -48,6 +48,21 @@ bool same_particles(const ParticleFilter& a, const ParticleFilter& b) {
   return a.rng.s[0] == b.rng.s[0] && a.rng.s[3] == b.rng.s[3] && a.resets == b.resets;
 }
 
+// The frame's usable landmarks after the caller's, while there is room; how many found none.
+int add_usable_landmarks(const LandmarkResult& landmarks, StepReadings* r) {
+  int unread = 0;
+  for (int k = 0; k < landmarks.sightings.count; ++k) {
+    const LandmarkSighting& sighting = landmarks.sightings.sightings[k];
+    if (sighting.status != Status::ok) continue;
+    if (r->landmark_count == kMaxReadings) {
+      ++unread;
+    } else {
+      r->landmarks[r->landmark_count++] = sighting.reading;
+    }
+  }
+  return unread;
+}
+
 TEST(ProcessFrame, GivesWhatTheStagesCalledAloneGive) {
   std::vector<std::string> names;
   std::string error;
@@ -58,15 +73,22 @@ TEST(ProcessFrame, GivesWhatTheStagesCalledAloneGive) {
   auto robots = std::make_unique<RobotWorkspace>();
   auto filter_ws = std::make_unique<FilterWorkspace>();
   auto robot_result = std::make_unique<RobotResult>();
+  auto colours = std::make_unique<ColourWorkspace>();
+  auto landmark_result = std::make_unique<LandmarkResult>();
   auto file = std::make_unique<testing::CorpusFile>();
-  int frames = 0, with_lines = 0, with_robots = 0;
+  int frames = 0, with_lines = 0, with_robots = 0, with_landmarks = 0;
+  // Every 40th frame (every 400th under qemu), and one with a pillar in full view.
+  std::vector<std::string> chosen{"random_0021"};
   for (std::size_t i = 0; i < names.size(); i += static_cast<std::size_t>(40 * testing::corpus_stride())) {
-    ASSERT_TRUE(testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) << error;
+    chosen.push_back(names[i]);
+  }
+  for (const std::string& name : chosen) {
+    ASSERT_TRUE(testing::load_corpus_file(testing::kCorpusDir, name, file.get(), &error)) << error;
     const FrameInput in = input_for(*file, frames);
     FrameSettings settings{};
     ASSERT_EQ(make_frame_settings(file->kind, &settings), Status::ok);
     const Status s = process_frame(file->frame, in, settings, &one->filter, &one->workspace, &one->result);
-    ASSERT_EQ(s, Status::ok) << names[i];
+    ASSERT_EQ(s, Status::ok) << name;
 
     CameraTransform t{};
     ASSERT_EQ(camera_transform(kErs1100, in.head, in.legs, &t), one->result.camera);
@@ -78,37 +100,48 @@ TEST(ProcessFrame, GivesWhatTheStagesCalledAloneGive) {
     ASSERT_EQ(line_readings(l, LineChoice::nearest, &r), Status::ok);
     r.landmark_count = in.landmark_count;
     for (int k = 0; k < in.landmark_count; ++k) r.landmarks[k] = in.landmarks[k];
+    ASSERT_EQ(extract_landmarks(file->frame, t, settings.camera, colours.get(), landmark_result.get()), Status::ok);
+    const int unread = add_usable_landmarks(*landmark_result, &r);
     StepResult step{};
     ASSERT_EQ(srl_step(in.odometry, r, &alone->filter, filter_ws.get(), &step), Status::ok);
 
     const FrameResult& got = one->result;
-    ASSERT_EQ(got.lines.count, l.count) << names[i];
+    ASSERT_EQ(got.lines.count, l.count) << name;
     for (int k = 0; k < l.count; ++k) {
       EXPECT_EQ(got.lines.observations[k].status, l.observations[k].status);
       EXPECT_EQ(got.lines.observations[k].lambda, l.observations[k].lambda);
       EXPECT_EQ(got.lines.observations[k].zeta.bam, l.observations[k].zeta.bam);
       EXPECT_EQ(got.lines.segments[k].kind, l.segments[k].kind);
     }
-    ASSERT_EQ(got.robots.count, robot_result->count) << names[i];
+    ASSERT_EQ(got.robots.count, robot_result->count) << name;
     for (int k = 0; k < got.robots.count; ++k) {
       EXPECT_EQ(got.robots.observations[k].position.x, robot_result->observations[k].position.x);
       EXPECT_EQ(got.robots.observations[k].position.y, robot_result->observations[k].position.y);
     }
     ASSERT_EQ(got.readings.line_count, r.line_count);
     ASSERT_EQ(got.readings.landmark_count, r.landmark_count);
+    for (int k = 0; k < r.landmark_count; ++k) {
+      EXPECT_EQ(got.readings.landmarks[k].landmark, r.landmarks[k].landmark);
+      EXPECT_EQ(got.readings.landmarks[k].distance, r.landmarks[k].distance);
+      EXPECT_EQ(got.readings.landmarks[k].bearing.bam, r.landmarks[k].bearing.bam);
+    }
+    EXPECT_EQ(got.landmarks.sightings.count, landmark_result->sightings.count);
+    EXPECT_EQ(got.landmarks_unread, unread);
     if (r.line_count == 1) {
       EXPECT_EQ(got.readings.lines[0].lambda, r.lines[0].lambda);
     }
     EXPECT_EQ(got.step.estimate.mean.x, step.estimate.mean.x);
     EXPECT_EQ(got.step.replaced, step.replaced);
-    ASSERT_TRUE(same_particles(one->filter, alone->filter)) << names[i];
+    ASSERT_TRUE(same_particles(one->filter, alone->filter)) << name;
     ++frames;
     with_lines += got.readings.line_count > 0;
     with_robots += got.robots.count > 0;
+    with_landmarks += got.readings.landmark_count > in.landmark_count;
   }
   EXPECT_GE(frames, 6);
   EXPECT_GT(with_lines, 0);   // the comparison covered frames with readings
   EXPECT_GT(with_robots, 0);  // and with robots
+  EXPECT_GT(with_landmarks, 0);  // and with landmarks from the frame
 }
 
 TEST(ProcessFrame, RefusesBadArgumentsAndChangesNothing) {

@@ -180,3 +180,72 @@ table_robots_measured() {
     row "${v[0]}" "${cells[@]}"
   done
 }
+
+# ------------------------------------------------------------------ landmarks
+
+# The rows of a landmarks run: each band, then 400-1800 and all (label first).
+LANDMARK_ROWS='([.bands[] | {label: (if .to_mm == null then "\(.from_mm)+" else "\(.from_mm)-\(.to_mm)" end)} + .]
+  + [{label: "**400-1800**"} + .range_400_1800, {label: "all"} + .all])[]'
+# "a/b (p %)", "-" when b is 0.
+of_pct() { if [ "$2" = 0 ]; then echo -; else echo "$1/$2 ($(share_pct "$1" "$2"))"; fi; }
+# "x, y" with DECIMALS each.
+pair() { echo "$(fmt "$1" "$2"), $(fmt "$1" "$3")"; }
+
+table_landmarks() {
+  local dir=${1:-build/accuracy}
+  header "distance [mm]" "pillars in view" found "right identity, of found" "bearing error median, p95 [deg]" \
+    "distance error median abs, mean [%]" "within 10 %, of in view" "within 10 %, of found" "not found: why" \
+    "clean: in view, found" "clean: bearing median, p95 [deg]" "clean: distance median abs, mean [%]" \
+    "clean: within 10 %, of in view"
+  local q="$LANDMARK_ROWS"' | [.label, .pillars_in_view, .found, .right_identity, .bearing_error_deg.median_abs,
+    .bearing_error_deg.p95_abs, .distance_error_percent.median_abs, .distance_error_percent.mean, .within_10_percent,
+    (.not_found | to_entries | map("\(.key) \(.value)") | join(", ") | if . == "" then "-" else gsub(" "; "~") end)]
+    | map(tostring) | join(" ")'
+  paste_runs "$dir" "$q" landmarks-corpus landmarks-corpus-clean |
+    while read -r l v f r bm bp dm de w why _ cv cf _ cbm cbp cdm cde cw _; do
+      row "$l" "$v" "$(of_pct "$f" "$v")" "$(of_pct "$r" "$f")" "$(pair 2 "$bm" "$bp")" "$(pair 1 "$dm" "$de")" \
+        "$(of_pct "$w" "$v")" "$(of_pct "$w" "$f")" "${why//\~/ }" "$cv, $cf" "$(pair 2 "$cbm" "$cbp")" \
+        "$(pair 1 "$cdm" "$cde")" "$(of_pct "$cw" "$cv")"
+    done
+}
+
+table_landmarks_goals() {
+  local dir=${1:-build/accuracy}
+  header "goal (issue; 400-1800 mm but the last two)" "noise: measured" met "clean: measured" met
+  local q='.goals | to_entries[] | [.value.goal, .value.measured, (if .value.met then "met" else "**missed**" end)]
+    | join("\t")'
+  paste -d'\t' <(ajson "$dir" landmarks-corpus "$q") <(ajson "$dir" landmarks-corpus-clean "$q") |
+    while IFS=$'\t' read -r g m ok _ cm cok; do row "$g" "$m" "$ok" "$cm" "$cok"; done
+}
+
+table_landmarks_readings() {
+  local dir=${1:-build/accuracy} run label
+  header run sightings usable "at a pillar in view" "not in view" false "frames with no pillar in the image" \
+    "of them reporting one" "unusable sightings"
+  for run in "landmarks-corpus:noise" "landmarks-corpus-clean:clean" \
+    "landmarks-corpus-actual-camera:noise, actual camera (diagnostic)"; do
+    label=${run#*:}
+    read -r s u a n fa fw fr why < <(ajson "$dir" "${run%%:*}" '.readings | [.sightings, .usable,
+      .at_pillar_in_view, .not_in_view, .false_readings, .frames_without_pillars, .frames_without_pillars_reporting,
+      (.unusable | to_entries | map("\(.key) \(.value)") | join(", ") | gsub(" "; "~"))] | map(tostring) | join(" ")')
+    row "$label" "$s" "$u" "$a" "$(of_pct "$n" "$u")" "$(of_pct "$fa" "$u")" "$fw" "$fr" "${why//\~/ }"
+  done
+}
+
+table_landmarks_rules() {
+  local dir=${1:-build/accuracy}
+  header "distance [mm]" "sightings (noise / actual camera / clean)" "noise: height" "noise: boundary" "noise: width" \
+    "actual camera: height" "actual camera: boundary" "actual camera: width" "clean: height" "clean: boundary" \
+    "clean: width"
+  local q="$LANDMARK_ROWS"' | [.label, .rules.compared, .rules.height.median_abs_percent, .rules.height.p90_abs_percent,
+    .rules.boundary.median_abs_percent, .rules.boundary.p90_abs_percent, .rules.width.median_abs_percent,
+    .rules.width.p90_abs_percent] | map(tostring) | join(" ")'
+  paste_runs "$dir" "$q" landmarks-corpus landmarks-corpus-actual-camera landmarks-corpus-clean | while read -r -a v; do
+    [ "${v[1]}" = 0 ] && [ "${v[9]}" = 0 ] && [ "${v[17]}" = 0 ] && continue
+    local cells=("${v[0]}" "${v[1]} / ${v[9]} / ${v[17]}") k r
+    for k in 0 8 16; do
+      for r in 2 4 6; do cells+=("$(pair 1 "${v[$((k + r))]}" "${v[$((k + r + 1))]}")"); done
+    done
+    row "${cells[@]}"
+  done
+}

@@ -2,15 +2,16 @@
 //
 //   process_frame: the camera transform of the frame's head and legs
 //   (ch. 3), the walls and lines (sec. 2.3), the other robots and where they
-//   stand (sec. 2.4), then one step of Sensor Resetting Localization (ch. 4)
-//   with the step's odometry and the frame's wall/line reading.
+//   stand (sec. 2.4), the landmark pillars (docs/landmarks.md), then one step
+//   of Sensor Resetting Localization (ch. 4) with the step's odometry, the
+//   frame's wall/line reading and its landmark readings.
 //
 // Nothing is allocated and nothing is kept outside the caller's objects: the
 // settings (read only), the particle filter (the state carried from frame to
 // frame) and the workspace (scratch) are the caller's, placed in static
 // storage. Two filters with two workspaces can run in two threads; one
 // workspace must not be shared by two calls at once. Every stage can still be
-// called alone (lines.hpp, robots.hpp, localization.hpp).
+// called alone (lines.hpp, robots.hpp, landmarks.hpp, localization.hpp).
 #ifndef TURF_PROCESS_FRAME_HPP
 #define TURF_PROCESS_FRAME_HPP
 
@@ -18,6 +19,7 @@
 
 #include "turf/camera.hpp"
 #include "turf/frame.hpp"
+#include "turf/landmarks.hpp"
 #include "turf/lines.hpp"
 #include "turf/localization.hpp"
 #include "turf/robots.hpp"
@@ -45,6 +47,7 @@ struct FrameSettings {
   LineParams lines;        // kDefaultLineParams
   FootRule foot;           // kDefaultFootRule
   LineChoice line_choice;  // LineChoice::nearest
+  bool read_landmarks;     // true: the frame's usable landmark sightings become readings
 };
 
 // The defaults above, with the camera model of `kind` (pinhole unless the
@@ -58,23 +61,24 @@ struct FrameInput {
   LegHeights legs;    // the posture's leg heights (find_posture)
   Odometry odometry;  // the step walked since the previous call (|dx|, |dy| <= 1000 mm)
   // Landmark readings from the caller's own detector (0 .. kMaxReadings),
-  // weighed after the wall/line reading.
+  // weighed after the wall/line reading and before the frame's own.
   std::int32_t landmark_count;
   LandmarkReading landmarks[kMaxReadings];
 };
 
 // Scratch of the three steps; its contents between calls mean nothing.
-// kFrameWorkspaceBytes = sizeof(FrameWorkspace): 81,716 bytes on the 32-bit
+// kFrameWorkspaceBytes = sizeof(FrameWorkspace): 85,812 bytes on the 32-bit
 // targets (the two Hough accumulators and their tables are 64,512 of it),
 // more where pointers are wider (the Hough's per-point table pointers).
 struct FrameWorkspace {
   LineWorkspace lines;
   RobotWorkspace robots;
+  ColourWorkspace landmarks;
   FilterWorkspace filter;
   StepReadings readings;  // the SRL step's readings while it runs
 };
 constexpr std::uint32_t kFrameWorkspaceBytes = sizeof(FrameWorkspace);
-static_assert(sizeof(void*) != 4 || kFrameWorkspaceBytes == 81716, "docs/embedding.md states this size");
+static_assert(sizeof(void*) != 4 || kFrameWorkspaceBytes == 85812, "docs/embedding.md states this size");
 
 struct FrameResult {
   // camera_transform's status for the input's head and legs. Not ok (e.g.
@@ -84,6 +88,10 @@ struct FrameResult {
   CameraTransform transform;
   LineResult lines;       // extract_lines
   RobotResult robots;     // extract_robots: robots.observations[i].position in Sigma_robot
+  LandmarkResult landmarks;  // extract_landmarks
+  // Usable landmark sightings that found no room among the readings (the
+  // caller's come first; at most kMaxReadings in all).
+  std::int32_t landmarks_unread;
   StepReadings readings;  // what the SRL step was given (the counted entries; the rest is not written)
   StepResult step;        // srl_step: the estimate, samples re-placed, readings rejected
 };

@@ -32,6 +32,10 @@ enum class Status : std::uint8_t {
   no_segment,          // no peak, or too few points near it
   out_of_range,        // no part of the segment meets the field within the range
   degenerate_segment,  // the segment's endpoints meet the field at one point
+  // landmarks (landmarks.hpp)
+  clipped_by_border,  // a landmark's band touches the image border: its extent is unknown
+  too_few_pixels,     // a landmark's band has too few pixels to be measured
+  bands_disagree,     // a landmark's two bands differ in width: one is occluded or cluttered
 };
 
 // Stable lower-case name of a status ("ok", "division_by_zero", ...).

@@ -11,8 +11,10 @@ void add_render_command(CLI::App* app, int* exit_status);
 void add_corpus_command(CLI::App* app, int* exit_status);
 void add_lines_command(CLI::App* app, int* exit_status);
 void add_robots_command(CLI::App* app, int* exit_status);
+void add_landmarks_command(CLI::App* app, int* exit_status);
 void add_lines_experiment_command(CLI::App* app, int* exit_status);
 void add_robots_experiment_command(CLI::App* app, int* exit_status);
+void add_landmarks_experiment_command(CLI::App* app, int* exit_status);
 void add_localize_command(CLI::App* app, int* exit_status);
 void add_simulate_command(CLI::App* app, int* exit_status);
 
@@ -24,8 +26,10 @@ const Command kCommands[] = {
     {"corpus", "the deterministic scenario corpus", add_corpus_command},
     {"lines", "walls and lines of a frame and their (lambda, zeta)", add_lines_command},
     {"robots", "other robots of a frame and where they stand", add_robots_command},
+    {"landmarks", "landmark pillars of a frame, their distance and bearing", add_landmarks_command},
     {"lines-experiment", "the thesis's wall/line experiments on a corpus", add_lines_experiment_command},
     {"robots-experiment", "the thesis's robot-distance experiment on a corpus", add_robots_experiment_command},
+    {"landmarks-experiment", "the landmark step's accuracy on a corpus", add_landmarks_experiment_command},
     {"localize", "Sensor Resetting Localization over a log of steps, a JSON line each", add_localize_command},
     {"simulate", "the thesis's task experiments in closed loop", add_simulate_command},
 };

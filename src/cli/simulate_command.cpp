@@ -176,8 +176,8 @@ void add_simulate_command(CLI::App* app, int* exit_status) {
   app->require_subcommand(1);
   add_choice(app, "--observe", &o->observe, sim::kObserveModeNames,
              "model: the thesis's simulator's readings from the true pose with the noise of eq. 4.3.12-4.3.13 "
-             "(default); frames: a frame rendered at the true pose, through the core's wall/line and robot steps "
-             "(landmarks stay modelled: no detector exists)");
+             "(default); frames: a frame rendered at the true pose, through the core's wall/line, robot and "
+             "landmark steps (nothing modelled)");
   app->add_option("--seed", o->seed, "the same seed gives the same bytes (default 1)")
       ->type_name("S")
       ->check(CLI::Range(0.0, 9007199254740992.0));

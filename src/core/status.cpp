@@ -24,6 +24,9 @@ const char* status_name(Status status) noexcept {
     case Status::no_segment: return "no_segment";
     case Status::out_of_range: return "out_of_range";
     case Status::degenerate_segment: return "degenerate_segment";
+    case Status::clipped_by_border: return "clipped_by_border";
+    case Status::too_few_pixels: return "too_few_pixels";
+    case Status::bands_disagree: return "bands_disagree";
   }
   return "unknown_status";
 }

@@ -1,6 +1,9 @@
 #include "eval/corpus_index.hpp"
 
+#include <memory>
+
 #include "host/files.hpp"
+#include "host/frame_files.hpp"
 #include "host/json.hpp"
 
 namespace turf {
@@ -37,6 +40,33 @@ bool read_corpus_index(const std::string& dir, CorpusIndex* out, Failure* f) {
     }
   }
   *out = std::move(c);
+  return true;
+}
+
+bool for_each_corpus_frame(const std::string& dir, const std::string& scenario, CameraSource source, bool* clean,
+                           const CorpusFrameView& view, Failure* f) {
+  CorpusIndex index;
+  if (!read_corpus_index(dir, &index, f)) return false;
+  *clean = index.clean;
+  std::vector<std::string> names;
+  if (scenario.empty()) {
+    for (const CorpusIndex::Entry& e : index.frames) names.push_back(e.name);
+  } else {
+    names = index.names_of(scenario);
+  }
+  if (names.empty()) {
+    return fail(f, "no_frames", dir + ": no frames" + (scenario.empty() ? "" : " of scenario " + scenario));
+  }
+  const auto input = std::make_unique<FrameWithCamera>();
+  for (const std::string& name : names) {
+    const std::string pam = index.pam_path(name);
+    if (!load_frame(pam, CameraOptions{}, source, input.get(), f)) return false;
+    host::CameraState state;
+    Json side;
+    std::string why;
+    if (!host::read_sidecar(host::sidecar_path(pam), &state, &side, &why)) return fail(f, "bad_side_file", why);
+    if (!view(CorpusFrame{name, pam, *input, side}, f)) return false;
+  }
   return true;
 }
 

@@ -32,9 +32,6 @@ bool camera_from_options(const CameraOptions& o, CameraState* state, Failure* f)
   return true;
 }
 
-namespace {
-
-// truth.camera of a side file: the state the frame was rendered with.
 bool truth_camera(const Json& side, const std::string& pam_path, CameraState* state, Failure* f) {
   const Json* truth = host::member(side, "truth");
   const Json* cam = truth != nullptr ? host::member(*truth, "camera") : nullptr;
@@ -51,8 +48,6 @@ bool truth_camera(const Json& side, const std::string& pam_path, CameraState* st
   *state = s;
   return true;
 }
-
-}  // namespace
 
 bool frame_camera(const std::string& pam_path, const CameraOptions& options, CameraSource source, CameraState* state,
                   CameraKind* kind, Failure* f) {

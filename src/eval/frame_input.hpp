@@ -9,6 +9,7 @@
 
 #include "eval/failure.hpp"
 #include "host/camera_state.hpp"
+#include "host/json.hpp"
 #include "reference/camera_geometry.hpp"
 #include "turf/camera.hpp"
 #include "turf/frame.hpp"
@@ -46,6 +47,10 @@ enum class CameraSource : std::uint8_t { reading, actual };
 // the side file's "camera", else pinhole.
 bool frame_camera(const std::string& pam_path, const CameraOptions& options, CameraSource source, CameraState* state,
                   CameraKind* kind, Failure* f);
+
+// truth.camera of a side file: the actual state the frame was rendered with
+// (at its core_resolution). Failures: bad_side_file.
+bool truth_camera(const host::Json& side, const std::string& pam_path, CameraState* state, Failure* f);
 
 struct FrameWithCamera {
   Frame frame;

@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "reference/landmarks.hpp"
 #include "reference/lines.hpp"
 #include "reference/robots.hpp"
 #include "turf/names.hpp"
@@ -136,6 +137,65 @@ Json robot_json(const RobotReport& r) {
               {"why_unusable", usable ? Json() : Json(status_name(r.status))}};
 }
 
+void reference_landmarks(const FrameWithCamera& in, LandmarksReport* out) {
+  const ref::LandmarksD r = ref::extract_landmarks(in.frame, in.ref_transform, kErs1100Camera, in.kind,
+                                                   ref::LandmarkDistanceRule::height);
+  out->tilt = r.sightings.tilt;
+  for (const ref::ColourBlobD& b : r.blobs.blobs) {
+    out->blobs.push_back(BlobReport{b.colour, b.pixels, b.x_min, b.y_min, b.x_max, b.y_max});
+  }
+  for (const ref::SightingD& g : r.sightings.sightings) {
+    const bool usable = g.status == Status::ok;
+    out->landmarks.push_back(LandmarkReport{g.landmark, g.top_blob, g.bottom_blob, g.pixels, {g.top_x, g.top_y},
+                                            {g.bottom_x, g.bottom_y}, {g.centre_x, g.centre_y}, g.clipped, g.status,
+                                            usable ? g.distance_mm : 0, usable ? g.bearing_deg : 0});
+  }
+}
+
+bool core_landmarks(const FrameWithCamera& in, LandmarksReport* out, Failure* f) {
+  const auto workspace = std::make_unique<ColourWorkspace>();
+  const auto result = std::make_unique<LandmarkResult>();
+  const Status s = extract_landmarks(in.frame, in.transform, in.model, workspace.get(), result.get());
+  if (s != Status::ok) return fail(f, s, "the landmark step failed");
+  out->tilt = result->sightings.tilt;
+  for (int k = 0; k < result->blobs.count; ++k) {
+    const ColourBlob& b = result->blobs.blobs[k];
+    out->blobs.push_back(BlobReport{b.colour, b.pixels, b.x_min, b.y_min, b.x_max, b.y_max});
+  }
+  for (int k = 0; k < result->sightings.count; ++k) {
+    const LandmarkSighting& g = result->sightings.sightings[k];
+    out->landmarks.push_back(LandmarkReport{
+        g.landmark, g.top_blob, g.bottom_blob, g.pixels, {g.top_x / 256.0, g.top_y / 256.0},
+        {g.bottom_x / 256.0, g.bottom_y / 256.0}, {g.centre_x / 256.0, g.centre_y / 256.0}, g.clipped, g.status,
+        g.reading.distance / 16.0, angle_to_deg_q16(g.reading.bearing) / 65536.0});
+  }
+  return true;
+}
+
+// A band's colour name, from the landmark's name "TOP/BOTTOM" (kLandmarks names them once).
+std::string band_name(int landmark, bool top) {
+  if (landmark < 0 || landmark >= kLandmarkCount) return "unknown_value";
+  const std::string name = kLandmarks[landmark].name;
+  const std::size_t slash = name.find('/');
+  return top ? name.substr(0, slash) : name.substr(slash + 1);
+}
+
+Json landmark_json(const LandmarkReport& l) {
+  const bool usable = l.status == Status::ok;
+  const bool named = l.landmark >= 0 && l.landmark < kLandmarkCount;
+  return Json{{"landmark", l.landmark},
+              {"name", named ? kLandmarks[l.landmark].name : "unknown_value"},
+              {"top", band_name(l.landmark, true)},
+              {"bottom", band_name(l.landmark, false)},
+              {"px", l.centre},
+              {"pixels", l.pixels},
+              {"distance_mm", usable ? Json(l.distance_mm) : Json()},
+              {"bearing_deg", usable ? Json(l.bearing_deg) : Json()},
+              {"clipped", l.clipped},
+              {"usable", usable},
+              {"why_unusable", usable ? Json() : Json(status_name(l.status))}};
+}
+
 }  // namespace
 
 bool report_lines(const FrameWithCamera& input, const LineParams& params, Implementation impl, LinesReport* out,
@@ -172,6 +232,18 @@ Json robots_json(const RobotsReport& r) {
   Json robots = Json::array();
   for (const RobotReport& robot : r.robots) robots.push_back(robot_json(robot));
   return Json{{"status", "ok"}, {"tilt", status_name(r.tilt)}, {"robots", std::move(robots)}};
+}
+
+bool report_landmarks(const FrameWithCamera& input, Implementation impl, LandmarksReport* out, Failure* f) {
+  if (impl == Implementation::core) return core_landmarks(input, out, f);
+  reference_landmarks(input, out);
+  return true;
+}
+
+Json landmarks_json(const LandmarksReport& r) {
+  Json landmarks = Json::array();
+  for (const LandmarkReport& l : r.landmarks) landmarks.push_back(landmark_json(l));
+  return Json{{"status", "ok"}, {"tilt", status_name(r.tilt)}, {"landmarks", std::move(landmarks)}};
 }
 
 }  // namespace eval

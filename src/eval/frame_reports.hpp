@@ -1,6 +1,6 @@
-// One frame's walls/lines and robots, from the core or from the double
-// reference, in one form for `turf lines` and `turf robots` (JSON,
-// pictures) and their differential checks (host only).
+// One frame's walls/lines, robots and landmarks, from the core or from the
+// double reference, in one form for `turf lines`, `turf robots` and `turf
+// landmarks` (JSON, pictures) and their differential checks (host only).
 #ifndef TURF_EVAL_FRAME_REPORTS_HPP
 #define TURF_EVAL_FRAME_REPORTS_HPP
 
@@ -8,6 +8,7 @@
 
 #include "eval/frame_input.hpp"
 #include "host/json.hpp"
+#include "turf/landmarks.hpp"
 #include "turf/lines.hpp"
 #include "turf/robots.hpp"
 
@@ -69,6 +70,30 @@ struct RobotsReport {
 bool report_robots(const FrameWithCamera& input, FootRule rule, Implementation impl, RobotsReport* out, Failure* f);
 // docs/robots.md ("Command line"): {"status","tilt","robots"}.
 Json robots_json(const RobotsReport& r);
+
+struct BlobReport {
+  CdtBit colour;
+  int pixels, x_min, y_min, x_max, y_max;
+};
+
+struct LandmarkReport {
+  int landmark, top_blob, bottom_blob, pixels;  // landmark: index into kLandmarks; blobs into LandmarksReport::blobs
+  double top[2], bottom[2], centre[2];          // the axis's points T, B, M (px)
+  bool clipped;
+  Status status;                     // ok: usable
+  double distance_mm, bearing_deg;  // when usable (bearing counter-clockwise from forward)
+};
+
+struct LandmarksReport {
+  Status tilt = Status::ok;
+  std::vector<BlobReport> blobs;
+  std::vector<LandmarkReport> landmarks;
+};
+
+// The reference measures by the height rule (the core's). Failures: the landmark step's status.
+bool report_landmarks(const FrameWithCamera& input, Implementation impl, LandmarksReport* out, Failure* f);
+// docs/landmarks.md ("Command line"): {"status","tilt","landmarks"}.
+Json landmarks_json(const LandmarksReport& r);
 
 }  // namespace eval
 }  // namespace turf

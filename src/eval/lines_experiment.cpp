@@ -3,7 +3,6 @@
 #include <memory>
 
 #include "eval/corpus_index.hpp"
-#include "host/frame_files.hpp"
 #include "turf/lines.hpp"
 
 namespace turf {
@@ -45,25 +44,6 @@ void keep_segments(const LineResult& r, LinesView* v) {
   }
 }
 
-bool run_view(const std::string& name, const std::string& pam, const LinesExperimentOptions& o,
-              FrameWithCamera* input, LineWorkspace* workspace, LinesView* out, Failure* f) {
-  if (!load_frame(pam, CameraOptions{}, o.camera, input, f)) return false;
-  LineResult result{};
-  const Status s = extract_lines(input->frame, input->transform, input->model,
-                                 o.thesis_rules ? kThesisLineParams : kDefaultLineParams, workspace, &result);
-  if (s != Status::ok) return fail(f, s, pam + ": the wall/line step failed");
-  host::CameraState state;
-  Json side;
-  std::string why;
-  if (!host::read_sidecar(host::sidecar_path(pam), &state, &side, &why)) return fail(f, "bad_side_file", why);
-  out->name = name;
-  const Json* params = host::member(side, "params");
-  out->params = params != nullptr ? *params : Json::object();
-  if (!truth_edges(side, &out->edges, &why)) return fail(f, "bad_side_file", pam + ": " + why);
-  keep_segments(result, out);
-  return true;
-}
-
 double group_key(const LinesExperimentSpec& spec, const LinesView& v) {
   double key = -1;
   if (spec.group_by == nullptr) return 0;
@@ -74,18 +54,26 @@ double group_key(const LinesExperimentSpec& spec, const LinesView& v) {
 
 bool run_lines_experiment(const LinesExperimentOptions& options, LinesExperiment* out, Failure* f) {
   const LinesExperimentSpec& spec = lines_experiment(options.id);
-  CorpusIndex index;
-  if (!read_corpus_index(options.corpus, &index, f)) return false;
   out->options = options;
-  out->clean = index.clean;
-  const auto input = std::make_unique<FrameWithCamera>();
   const auto workspace = std::make_unique<LineWorkspace>();
-  for (const std::string& name : index.names_of(spec.scenario)) {
+  const auto view = [&](const CorpusFrame& frame, Failure* failure) {
+    const FrameWithCamera& in = frame.input;
+    LineResult result{};
+    const Status s = extract_lines(in.frame, in.transform, in.model,
+                                   options.thesis_rules ? kThesisLineParams : kDefaultLineParams, workspace.get(),
+                                   &result);
+    if (s != Status::ok) return fail(failure, s, frame.pam + ": the wall/line step failed");
     LinesView v;
-    if (!run_view(name, index.pam_path(name), options, input.get(), workspace.get(), &v, f)) return false;
+    v.name = frame.name;
+    const Json* params = host::member(frame.side, "params");
+    v.params = params != nullptr ? *params : Json::object();
+    std::string why;
+    if (!truth_edges(frame.side, &v.edges, &why)) return fail(failure, "bad_side_file", frame.pam + ": " + why);
+    keep_segments(result, &v);
     out->views.push_back(std::move(v));
-  }
-  if (out->views.empty()) return fail(f, "no_frames", options.corpus + ": no frames of scenario " + spec.scenario);
+    return true;
+  };
+  if (!for_each_corpus_frame(options.corpus, spec.scenario, options.camera, &out->clean, view, f)) return false;
   for (const LinesView& v : out->views) {
     add_view(v, spec.line_j, &out->groups[group_key(spec, v)]);
     add_view(v, spec.line_j, &out->all);

@@ -1,5 +1,5 @@
 // Pictures of one frame for people (host only, through libpng): the frame 4x
-// with what `turf lines` or `turf robots` found drawn over it.
+// with what `turf lines`, `turf robots` or `turf landmarks` found drawn over it.
 #ifndef TURF_EVAL_PICTURES_HPP
 #define TURF_EVAL_PICTURES_HPP
 
@@ -17,6 +17,12 @@ bool write_lines_picture(const std::string& path, const Frame& frame, const Line
 // dark green, grey: reached the border) and foot (red: found, orange: the
 // robot is nearer than this).
 bool write_robots_picture(const std::string& path, const Frame& frame, const RobotsReport& r, std::string* error);
+// The frame in colour with each blob's bounding box in its colour, each
+// sighting's axis from T to B (white when usable, black with a red cross at
+// M when not) and its name as a flag right of it (the top band's colour over
+// the bottom's).
+bool write_landmarks_picture(const std::string& path, const Frame& frame, const LandmarksReport& r,
+                             std::string* error);
 
 }  // namespace eval
 }  // namespace turf

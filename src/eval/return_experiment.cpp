@@ -80,7 +80,7 @@ Json return_json(const ReturnExperiment& e, const std::vector<sim::ReturnRun>& r
   return Json{{"task", "return"},
               {"condition", sim::condition_name(o.condition)},
               {"observe", sim::observe_name(o.observe)},
-              {"landmarks", "modelled"},
+              {"landmarks", o.observe == sim::ObserveMode::frames ? "from the frame" : "modelled"},
               {"seed", o.seed},
               {"kinds", o.model_kinds_known ? "known" : "unknown"},
               {"line_reset", enum_name(o.filter.line_reset)},

@@ -4,7 +4,6 @@
 #include <memory>
 
 #include "eval/corpus_index.hpp"
-#include "host/frame_files.hpp"
 #include "turf/names.hpp"
 
 namespace turf {
@@ -41,21 +40,6 @@ bool read_truth_robot(const Json& r, RobotView* v, std::string* error) {
   v->truth_x = contact[0];
   v->truth_y = contact[1];
   v->truth_mm = std::hypot(contact[0], contact[1]);
-  return true;
-}
-
-bool run_view(const std::string& name, const std::string& pam, const RobotsExperimentOptions& o,
-              FrameWithCamera* input, RobotWorkspace* workspace, RobotResult* result, RobotView* out, Failure* f) {
-  if (!load_frame(pam, CameraOptions{}, o.camera, input, f)) return false;
-  const Status s = extract_robots(input->frame, input->transform, input->model, o.foot, workspace, result);
-  if (s != Status::ok) return fail(f, s, pam + ": the robot step failed");
-  host::CameraState state;
-  Json side;
-  std::string why;
-  if (!host::read_sidecar(host::sidecar_path(pam), &state, &side, &why)) return fail(f, "bad_side_file", why);
-  out->name = name;
-  if (!read_robot_truth(side, out, &why)) return fail(f, "bad_side_file", pam + ": " + why);
-  match_robot(*result, out);
   return true;
 }
 
@@ -160,22 +144,22 @@ bool RobotsExperiment::goal_met() const {
 }
 
 bool run_robots_experiment(const RobotsExperimentOptions& options, RobotsExperiment* out, Failure* f) {
-  const char* scenario = "robot_ahead";
-  CorpusIndex index;
-  if (!read_corpus_index(options.corpus, &index, f)) return false;
   out->options = options;
-  out->clean = index.clean;
-  const auto input = std::make_unique<FrameWithCamera>();
   const auto workspace = std::make_unique<RobotWorkspace>();
   const auto result = std::make_unique<RobotResult>();
-  for (const std::string& name : index.names_of(scenario)) {
+  const auto view = [&](const CorpusFrame& frame, Failure* failure) {
+    const FrameWithCamera& in = frame.input;
+    const Status s = extract_robots(in.frame, in.transform, in.model, options.foot, workspace.get(), result.get());
+    if (s != Status::ok) return fail(failure, s, frame.pam + ": the robot step failed");
     RobotView v;
-    if (!run_view(name, index.pam_path(name), options, input.get(), workspace.get(), result.get(), &v, f)) {
-      return false;
-    }
+    v.name = frame.name;
+    std::string why;
+    if (!read_robot_truth(frame.side, &v, &why)) return fail(failure, "bad_side_file", frame.pam + ": " + why);
+    match_robot(*result, &v);
     out->views.push_back(std::move(v));
-  }
-  if (out->views.empty()) return fail(f, "no_frames", options.corpus + ": no frames of scenario " + scenario);
+    return true;
+  };
+  if (!for_each_corpus_frame(options.corpus, "robot_ahead", options.camera, &out->clean, view, f)) return false;
   for (const RobotView& v : out->views) {
     add_view(v, &out->by_distance[v.distance_mm]);
     add_view(v, &out->all);

@@ -1,5 +1,6 @@
 #include "eval/stats.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -24,6 +25,16 @@ double Stat::rms() const {
   double s = 0;
   for (double x : v) s += x * x;
   return v.empty() ? kNaN : std::sqrt(s / static_cast<double>(v.size()));
+}
+
+double Stat::quantile(double p) const {
+  if (v.empty()) return kNaN;
+  std::vector<double> sorted = v;
+  std::sort(sorted.begin(), sorted.end());
+  const double at = p * static_cast<double>(sorted.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(at));
+  if (below + 1 >= sorted.size()) return sorted.back();
+  return sorted[below] + (at - static_cast<double>(below)) * (sorted[below + 1] - sorted[below]);
 }
 
 Json num(double x) { return std::isfinite(x) ? number(std::round(x * 1e4) / 1e4) : Json(); }

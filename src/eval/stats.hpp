@@ -25,6 +25,9 @@ struct Stat {
   double mean() const;
   double sd() const;  // sample standard deviation (n - 1)
   double rms() const;
+  // The p-quantile, 0 <= p <= 1: linear between the sorted values (at
+  // (n - 1) p; p 0.5 the median), NaN for none.
+  double quantile(double p) const;
 };
 
 // A measurement for JSON: rounded to 1e-4 (the tables' resolution), null

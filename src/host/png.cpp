@@ -87,15 +87,44 @@ bool Canvas::write(const std::string& path, std::string* error) const {
   return true;
 }
 
-Canvas luminance_canvas(const Frame& frame, int scale) {
+namespace {
+
+// Each pixel scale x scale in the colour `pixel(row, col)` gives.
+template <typename Pixel>
+Canvas scaled_canvas(int scale, Pixel pixel) {
   Canvas canvas(kImageWidth * scale, kImageHeight * scale, Rgb{0, 0, 0});
   for (int row = 0; row < kImageHeight; ++row) {
     for (int col = 0; col < kImageWidth; ++col) {
-      const std::uint8_t v = frame.y[row][col];
-      canvas.fill_rect(col * scale, row * scale, col * scale + scale - 1, row * scale + scale - 1, Rgb{v, v, v});
+      canvas.fill_rect(col * scale, row * scale, col * scale + scale - 1, row * scale + scale - 1, pixel(row, col));
     }
   }
   return canvas;
+}
+
+std::uint8_t clamp_byte(double v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0))); }
+
+}  // namespace
+
+Canvas luminance_canvas(const Frame& frame, int scale) {
+  return scaled_canvas(scale, [&frame](int row, int col) {
+    const std::uint8_t v = frame.y[row][col];
+    return Rgb{v, v, v};
+  });
+}
+
+Canvas colour_canvas(const Frame& frame, int scale) {
+  return scaled_canvas(scale, [&frame](int row, int col) {
+    // The inverse of Y = .299 R + .587 G + .114 B, U = 128 + .564 (B - Y), V = 128 + .713 (R - Y).
+    const double y = frame.y[row][col], u = frame.u[row][col] - 128.0, v = frame.v[row][col] - 128.0;
+    return Rgb{clamp_byte(y + 1.402 * v), clamp_byte(y - 0.344 * u - 0.714 * v), clamp_byte(y + 1.772 * u)};
+  });
+}
+
+Rgb cdt_colour(std::uint8_t bit) {
+  for (const BitColour& bc : kBitColours) {
+    if (bit & bc.bit) return bc.colour;
+  }
+  return Rgb{0, 0, 0};
 }
 
 bool write_frame_png(const std::string& path, const Frame& frame, int scale, std::string* error) {
@@ -104,13 +133,7 @@ bool write_frame_png(const std::string& path, const Frame& frame, int scale, std
   for (int row = 0; row < kImageHeight; ++row) {
     for (int col = 0; col < kImageWidth; ++col) {
       const std::uint8_t v = frame.y[row][col];
-      Rgb cdt{0, 0, 0};
-      for (const BitColour& bc : kBitColours) {
-        if (frame.c[row][col] & bc.bit) {
-          cdt = bc.colour;
-          break;
-        }
-      }
+      const Rgb cdt = cdt_colour(frame.c[row][col]);
       const int x = col * scale, y = row * scale;
       canvas.fill_rect(x, y, x + scale - 1, y + scale - 1, Rgb{v, v, v});
       canvas.fill_rect(half + gap + x, y, half + gap + x + scale - 1, y + scale - 1, cdt);

@@ -38,6 +38,11 @@ bool write_frame_png(const std::string& path, const Frame& frame, int scale, std
 
 // The luminance alone, each pixel scale x scale: the base of overlays.
 Canvas luminance_canvas(const Frame& frame, int scale);
+// The frame in colour (Y, U, V through BT.601), each pixel scale x scale.
+Canvas colour_canvas(const Frame& frame, int scale);
+
+// The false colour of one C bit (as write_frame_png draws it); black for none.
+Rgb cdt_colour(std::uint8_t bit);
 
 }  // namespace host
 }  // namespace turf

@@ -7,6 +7,7 @@
 #include "sim/view.hpp"
 #include "sim/walker.hpp"
 #include "turf/field.hpp"
+#include "turf/landmarks.hpp"
 
 namespace turf {
 namespace sim {
@@ -112,6 +113,8 @@ struct Observer::Core {
   CameraModel model;
   LineWorkspace lines;
   RobotWorkspace robots;
+  ColourWorkspace colours;
+  LandmarkResult landmarks;
 };
 
 Observer::Observer(ObserveMode mode, const RenderSettings& settings)
@@ -134,8 +137,7 @@ bool Observer::look(const FieldPose& truth, const CameraState& reading, const st
     if (looking.landmarks) model_landmarks(truth, reading, kDefaultFilterParams, rng, &out->landmarks);
     return true;
   }
-  CameraState actual = reading;
-  if (looking.lines || looking.robots) {
+  if (looking.lines || looking.robots || looking.landmarks) {
     RenderRequest request;
     request.pose = truth;
     request.reading = reading;
@@ -146,7 +148,6 @@ bool Observer::look(const FieldPose& truth, const CameraState& reading, const st
     std::string error;
     if (!render(request, &core_->frame, &t, &error)) return false;
     core_->have_frame = true;
-    actual = t.actual;
     // The robot knows only its reading: the core's camera from it.
     CameraTransform transform{};
     if (camera_transform(kErs1100, head_angles(reading), leg_heights(reading), &transform) != Status::ok) return false;
@@ -178,8 +179,14 @@ bool Observer::look(const FieldPose& truth, const CameraState& reading, const st
         if (o.status == Status::ok) out->robots.push_back(SeenRobot{o.position.x / 16.0, o.position.y / 16.0});
       }
     }
+    if (looking.landmarks) {
+      extract_landmarks(core_->frame, transform, core_->model, &core_->colours, &core_->landmarks);
+      const LandmarkSightings& l = core_->landmarks.sightings;
+      for (int k = 0; k < l.count && static_cast<int>(out->landmarks.size()) < kMaxReadings; ++k) {
+        if (l.sightings[k].status == Status::ok) out->landmarks.push_back(l.sightings[k].reading);
+      }
+    }
   }
-  if (looking.landmarks) model_landmarks(truth, actual, kDefaultFilterParams, rng, &out->landmarks);
   return true;
 }
 

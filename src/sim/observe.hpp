@@ -1,9 +1,9 @@
 // What the simulated robot perceives in one step (host only): either the
 // thesis's own simulator's readings (`model`, sec. 5.4.1: from the true pose,
 // with the noise of eq. 4.3.12-4.3.13; view.hpp), or a frame rendered at the
-// true pose and the actual head and legs and run through the core's wall/line
-// and robot steps (`frames`: the real pipeline, closed). Landmarks are always
-// modelled: there is no landmark detector (docs/experiments.md).
+// true pose and the actual head and legs and run through the core's wall/line,
+// robot and landmark steps (`frames`: the real pipeline, closed; nothing is
+// modelled, docs/experiments.md).
 #ifndef TURF_SIM_OBSERVE_HPP
 #define TURF_SIM_OBSERVE_HPP
 
@@ -90,7 +90,7 @@ class Observer {
   std::unique_ptr<Core> core_;
 };
 
-// The modelled readings alone (used by `model`, and for the landmarks of `frames`).
+// The modelled readings alone (used by `model`).
 void model_lines(const FieldPose& truth, const CameraState& camera, const Looking& looking, Random* rng,
                  std::vector<SeenLine>* out);
 void model_landmarks(const FieldPose& truth, const CameraState& camera, const FilterParams& params, Random* rng,

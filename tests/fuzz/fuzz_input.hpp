@@ -55,20 +55,26 @@ class Input {
   std::size_t at_ = 0;
 };
 
-// A camera state for the frame targets (lines, robots, process_frame), read
-// as tests/fuzz/make_seeds.py writes it: the model's kind, the head's tilt,
-// pan and roll (each Input::in within the joints' range), a posture of
-// Table 3.1 or (>= 250) raw leg heights.
+// A camera state for the frame targets (lines, robots, process_frame,
+// landmarks), read as tests/fuzz/make_seeds.py writes it: the model's kind,
+// the head's tilt, pan and roll (each Input::in within a range: tilt -45..5,
+// pan -90..90, roll -30..30 deg, or the joint ranges of `joints` when given),
+// a posture of Table 3.1 or (>= 250) raw leg heights.
 struct CameraState {
   CameraKind kind;
   HeadAngles head;
   LegHeights legs;
 };
-inline CameraState camera_state(Input* in) {
+inline CameraState camera_state(Input* in, const RobotConstants* joints = nullptr) {
+  constexpr std::int32_t kDeg = 65536;
   CameraState c{};
   c.kind = in->u8() % 2 == 0 ? CameraKind::pinhole : CameraKind::thesis;
-  const std::int32_t tilt = in->in(-45 * 65536, 5 * 65536), pan = in->in(-90 * 65536, 90 * 65536),
-                     roll = in->in(-30 * 65536, 30 * 65536);
+  const std::int32_t tilt = joints ? in->in(joints->tilt_min_deg * kDeg, joints->tilt_max_deg * kDeg)
+                                   : in->in(-45 * kDeg, 5 * kDeg);
+  const std::int32_t pan = joints ? in->in(joints->pan_min_deg * kDeg, joints->pan_max_deg * kDeg)
+                                  : in->in(-90 * kDeg, 90 * kDeg);
+  const std::int32_t roll = joints ? in->in(joints->roll_min_deg * kDeg, joints->roll_max_deg * kDeg)
+                                   : in->in(-30 * kDeg, 30 * kDeg);
   c.head = head_angles_from_deg_q16(tilt, pan, roll);
   const std::uint8_t posture = in->u8();
   c.legs = kThesisPostures[posture % kThesisPostureCount].legs;

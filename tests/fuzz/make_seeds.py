@@ -33,12 +33,15 @@ def q16(deg):
     return int(round(deg * 65536))
 
 
-def camera_state(side):
+FRAME_RANGES = ((-45, 5), (-90, 90), (-30, 30))  # fuzz::camera_state's tilt, pan, roll (degrees)
+JOINT_RANGES = ((-90, 45), (-90, 90), (-30, 30))  # kErs1100's joints (fuzz_landmarks)
+
+
+def camera_state(side, ranges=FRAME_RANGES):
     kind = 0 if side.get("camera", "pinhole") == "pinhole" else 1
     out = u8(kind)
-    out += rng(q16(side["tilt_deg"]), -45 * 65536, 5 * 65536)
-    out += rng(q16(side["pan_deg"]), -90 * 65536, 90 * 65536)
-    out += rng(q16(side["roll_deg"]), -30 * 65536, 30 * 65536)
+    for key, (lo, hi) in zip(("tilt_deg", "pan_deg", "roll_deg"), ranges):
+        out += rng(q16(side[key]), lo * 65536, hi * 65536)
     out += u8(250)  # raw legs
     for h in side["legs_mm"]:
         out += rng(int(round(h * 16)), 16, 3200)
@@ -70,6 +73,23 @@ for name in FRAMES:
         landmarks += rng(k, -1, 6) + rng(900 * 16, 0, 4000 * 16) + u32(0x10000000 * k)
     write("process_frame", name, cam + u8(0) + u8(0) + u8(0) + odometry + landmarks + u8(2) + u32(7) + frame)
     write("side_file", name + ".json", open(os.path.join(corpus, name + ".json"), "rb").read())
+
+# landmarks: corpus frames with pillars (usable ones, one clipped by the border,
+# one with too few pixels), the C plane raw (mode byte 224); and one frame of
+# painted shapes (fuzz_landmarks.cpp: frame_from) before a level head.
+for name in ("random_0041", "random_0062", "random_0111", "random_0113"):
+    side = json.load(open(os.path.join(corpus, name + ".json")))
+    pam = open(os.path.join(corpus, name + ".pam"), "rb").read()
+    write("landmarks", name, camera_state(side, JOINT_RANGES) + u8(224) + planes(pam)[3 * W * H:])
+level = camera_state({"tilt_deg": 0, "pan_deg": 0, "roll_deg": 0, "legs_mm": [100, 100, 100]}, JOINT_RANGES)
+shapes = u8(4)  # background: the carpet's dark green
+# Each pillar: x0, y0, width - 1, rows - 1, flags, slant + 6 (fuzz_landmarks.cpp: paint_pillar).
+shapes += u8(0) + bytes([10, 12, 5, 6, 0b00000001, 6])  # pink over sky blue, 6 wide, 7 rows each
+shapes += u8(1) + bytes([30, 20, 7, 8, 0b00100010, 6])  # green over pink, 8 x 9, the meeting rows mixed
+shapes += u8(2) + bytes([55, 8, 4, 5, 0b01001101, 9])  # pink over yellow: a gap row, 3/8 px a row, yellow wider
+shapes += u8(5) + bytes([0x3A, 40]) + u32(12345)  # speckle of the four colours
+shapes += u8(6) + bytes([31, 22, 3, 2])  # an occluder in the green band
+write("landmarks", "painted", level + shapes)
 
 write("frame_pam", "canonical.pam", open(os.path.join(corpus, FRAMES[0] + ".pam"), "rb").read())
 write("frame_pam", "header_only", b"P7\n# a comment\nHEIGHT 60\nWIDTH 88\nDEPTH 4\nMAXVAL 255\nTUPLTYPE TURF_YUVC\nENDHDR\n")

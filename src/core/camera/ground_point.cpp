@@ -9,11 +9,6 @@ namespace turf {
 
 namespace {
 
-// t_i1 + t_i2 u + t_i3 v in q60 (u, v, t in q30): exact, |.| < 2^62.
-constexpr std::int64_t ray_dot(const q30 (&row)[3], q30 u, q30 v) noexcept {
-  return std::int64_t{row[0]} * kQ30One + std::int64_t{row[1]} * u + std::int64_t{row[2]} * v;
-}
-
 // t_i4 + N_i x_c in 2^-frac_bits mm (eq. 3.5.5-3.5.6 with x_c from 3.5.4):
 // N_i in q30 times x_c in 1/256 mm is q38; t_i4 is mm_q16. False when the
 // value does not fit int32 (never for mm_q4, which holds 134 km).
@@ -29,18 +24,11 @@ namespace ground {
 
 Status field_point(const CameraTransform& transform, const CameraModel& camera, std::int32_t x, std::int32_t y,
                    int frac_bits, std::int32_t* gx, std::int32_t* gy) noexcept {
-  constexpr int kUp = kFinePixelShift - kSubpxShift;  // q8 to q16
-  const std::int32_t half = 1 << (kFinePixelShift - 1);
-  if (x < -half || x > (camera.width - 1) * (1 << kFinePixelShift) + half || y < -half ||
-      y > (camera.height - 1) * (1 << kFinePixelShift) + half) {
-    return Status::outside_image;
-  }
+  if (!in_image(camera, x, y)) return Status::outside_image;
   const mm_q16 t34 = transform.t[2];
   if (t34 <= 0) return Status::camera_below_ground;
-  // The ray (1, u, v) in Sigma_cam (sec. 3.3): q16 pixels times q36 slopes
-  // (|.| < 2^23 * 2^31), to q30.
-  const auto u = static_cast<q30>(round_shift((std::int64_t{camera.cx} * (1 << kUp) - x) * camera.ku_q36, 22));
-  const auto v = static_cast<q30>(round_shift((std::int64_t{camera.cy} * (1 << kUp) - y) * camera.kv_q36, 22));
+  q30 u = 0, v = 0;
+  pixel_ray(camera, x, y, &u, &v);
   // The ray meets z_r = 0 at x_c = -t34 / D (eq. 3.5.4): in front of the lens iff D < 0.
   const std::int64_t d60 = ray_dot(transform.r[2], u, v);
   if (d60 == 0) return Status::ray_parallel;

@@ -15,6 +15,7 @@ Status make_frame_settings(CameraKind kind, FrameSettings* out) noexcept {
   out->lines = kDefaultLineParams;
   out->foot = kDefaultFootRule;
   out->line_choice = LineChoice::nearest;
+  out->read_landmarks = true;
   return Status::ok;
 }
 

@@ -1,5 +1,5 @@
 // One call a frame (process_frame.hpp): camera transform, walls and lines,
-// robots, one SRL step. Everything is checked before anything is written,
+// robots, landmarks, one SRL step. Everything is checked before anything is written,
 // so that a refused call changes nothing.
 #include <cstdint>
 
@@ -12,6 +12,21 @@ namespace {
 bool settings_valid(const FrameSettings& s) noexcept {
   return check_line_params(s.lines) == Status::ok && (s.foot == FootRule::pixel || s.foot == FootRule::edge) &&
          (s.line_choice == LineChoice::nearest || s.line_choice == LineChoice::all);
+}
+
+// The frame's usable landmark sightings after the caller's readings, while
+// there is room; returns how many found none.
+std::int32_t add_landmark_readings(const LandmarkSightings& sightings, StepReadings* readings) noexcept {
+  std::int32_t unread = 0;
+  for (std::int32_t i = 0; i < sightings.count; ++i) {
+    if (sightings.sightings[i].status != Status::ok) continue;
+    if (readings->landmark_count == kMaxReadings) {
+      ++unread;
+      continue;
+    }
+    readings->landmarks[readings->landmark_count++] = sightings.sightings[i].reading;
+  }
+  return unread;
 }
 
 }  // namespace
@@ -47,7 +62,15 @@ Status process_frame(const Frame& frame, const FrameInput& input, const FrameSet
     out->robots.runs_dropped = 0;
     out->robots.tilt = out->camera;
   }
+  if (out->camera != Status::ok || !settings.read_landmarks ||
+      extract_landmarks(frame, out->transform, settings.camera, &workspace->landmarks, &out->landmarks) !=
+          Status::ok) {
+    out->landmarks.blobs.count = out->landmarks.blobs.runs_dropped = out->landmarks.blobs.blobs_dropped = 0;
+    out->landmarks.sightings.count = out->landmarks.sightings.dropped = 0;
+    out->landmarks.sightings.tilt = out->camera;
+  }
   (void)line_readings(out->lines, settings.line_choice, &readings);
+  out->landmarks_unread = add_landmark_readings(out->landmarks.sightings, &readings);
   out->readings.line_count = readings.line_count;
   out->readings.landmark_count = readings.landmark_count;
   for (std::int32_t i = 0; i < readings.line_count; ++i) out->readings.lines[i] = readings.lines[i];

@@ -3,6 +3,7 @@
 // first dark-green pixel; the farthest one is where the robot stands.
 #include <cstdint>
 
+#include "core/camera/tilt_trig_kernel.hpp"
 #include "turf/robots.hpp"
 #include "turf/tables.hpp"
 
@@ -12,20 +13,6 @@ namespace {
 
 constexpr px_q14 kHalf = px_q14{1} << (kPxQ14Shift - 1);
 constexpr int kSubpxToQ14 = kPxQ14Shift - kSubpxShift;  // 6
-
-// cos and sin of 2k deg, k in -90 .. 90, from the Hough's q14 table (the
-// thesis's table at 0, 2, ..., 178 deg): cos(-t) = cos t, sin(-t) = -sin t,
-// and 180 deg is (-1, 0).
-void trig_of_step(int k, std::int32_t* c, std::int32_t* s) {
-  const int m = k < 0 ? -k : k;
-  if (m >= kHoughAngles) {
-    *c = -(1 << kQ14Shift);
-    *s = 0;
-    return;
-  }
-  *c = kHoughTrig.cos[m];
-  *s = k < 0 ? -kHoughTrig.sin[m] : kHoughTrig.sin[m];
-}
 
 // The pixel holding a point in 1/16384 px, rounded half up, from the point
 // plus half a pixel; false outside the image (one unsigned compare a side).
@@ -45,12 +32,10 @@ Status search_foot(const Frame& frame, const RobotPlanes& planes, const StickerB
     return Status::invalid_argument;
   }
   FootSearch& f = *out;
-  // phi in 2 deg steps, rounded half up: k = round(phi_bam 180 / 2^32) = round(phi_bam 45 / 2^30).
-  int k = static_cast<int>(round_shift(std::int64_t{phi.signed_bam()} * 45, 30));
-  if (k == -kHoughAngles) k = kHoughAngles;  // -180 deg is 180
+  const int k = tilt::step_of(phi);
   f.phi_step = k;
   std::int32_t c = 0, s = 0;
-  trig_of_step(k, &c, &s);
+  tilt::trig_of_step(k, &c, &s);
   // Eq. 2.4.1 with (c, s) in q14 and the centre in 1/16384 px: exact sums.
   const px_q14 cx = blob.centre_x * (1 << kSubpxToQ14), cy = blob.centre_y * (1 << kSubpxToQ14);
   const px_q14 step_x = -s, step_y = c;
