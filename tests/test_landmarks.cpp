@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
 
 #include "landmarks_fixtures.hpp"
@@ -280,9 +281,22 @@ TEST(Landmarks, BadInputIsRefused) {
     bad.count = count;
     EXPECT_EQ(pair_landmarks(bad, Angle{0}, &r->sightings), Status::invalid_argument) << count;
   }
+  // Blobs no frame can make (a caller's own): refused, the sightings untouched.
+  bad = r->blobs;
+  r->sightings.count = 77;
+  bad.blobs[0].pixels = 0;
+  EXPECT_EQ(pair_landmarks(bad, Angle{0}, &r->sightings), Status::invalid_argument);
+  bad = r->blobs;
+  bad.blobs[1].sum_x = INT32_MAX;
+  EXPECT_EQ(pair_landmarks(bad, Angle{0}, &r->sightings), Status::invalid_argument);
+  EXPECT_EQ(r->sightings.count, 77);
   ASSERT_EQ(pair_landmarks(r->blobs, Angle{0}, &r->sightings), Status::ok);
   ASSERT_EQ(r->sightings.count, 1);
   EXPECT_EQ(measure_landmark(cam.transform, cam.model, nullptr), Status::invalid_argument);
+  // Points far off any image (whose 1/65536 px would overflow): outside_image.
+  LandmarkSighting far = r->sightings.sightings[0];
+  far.centre_x = INT32_MAX;
+  EXPECT_EQ(measure_landmark(cam.transform, cam.model, &far), Status::outside_image);
   // A point off the image: outside_image, in the status too.
   LandmarkSighting s = r->sightings.sightings[0];
   s.top_y = -200;

@@ -118,7 +118,10 @@ struct LandmarkSightings {
 // phi, eq. 3.6.7), the larger partner winning; the order along the axis
 // says which is on top. Each sighting's status is set (measure_landmark
 // has not run: a usable one has status ok and a zero reading).
-// Statuses: invalid_argument (null pointers, a count outside 0 .. kMaxColourBlobs).
+// Statuses: invalid_argument (a null pointer, a count outside 0 ..
+// kMaxColourBlobs, a blob find_colour_blobs cannot make: no pixels, more
+// than the image, sums of x or y outside what its pixels can give; *out
+// untouched).
 Status pair_landmarks(const ColourBlobs& blobs, Angle phi, LandmarkSightings* out) noexcept;
 
 // ------------------------------------------------------------------ measurement

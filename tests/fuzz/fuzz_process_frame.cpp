@@ -25,6 +25,8 @@ RobotWorkspace g_robots;
 FilterWorkspace g_filter_ws;
 LineResult g_line_result;
 RobotResult g_robot_result;
+ColourWorkspace g_colours;
+LandmarkResult g_landmark_result;
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -76,7 +78,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (r.camera != Status::ok) FUZZ_CHECK(r.lines.count == 0 && r.robots.count == 0 && r.readings.line_count == 0);
   FUZZ_CHECK(r.readings.line_count >= 0 &&
              r.readings.line_count <= (g_settings.line_choice == LineChoice::nearest ? 1 : kMaxLineSegments));
-  FUZZ_CHECK(r.readings.landmark_count == input.landmark_count);
+  // The caller's landmark readings, then the frame's usable sightings, up to kMaxReadings.
+  int usable = 0;
+  for (int k = 0; k < r.landmarks.sightings.count; ++k) usable += r.landmarks.sightings.sightings[k].status == Status::ok;
+  const int offered = input.landmark_count + usable;
+  FUZZ_CHECK(r.readings.landmark_count == (offered < kMaxReadings ? offered : kMaxReadings));
+  FUZZ_CHECK(r.landmarks_unread == offered - r.readings.landmark_count);
   for (int k = 0; k < r.readings.line_count; ++k) {
     bool from_an_observation = false;
     for (int j = 0; j < r.lines.count; ++j) {
@@ -98,8 +105,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (camera_transform(g_settings.robot, input.head, input.legs, &t) == Status::ok) {
     FUZZ_CHECK(extract_lines(g_frame, t, g_settings.camera, g_settings.lines, &g_lines, &g_line_result) == Status::ok);
     FUZZ_CHECK(extract_robots(g_frame, t, g_settings.camera, g_settings.foot, &g_robots, &g_robot_result) == Status::ok);
+    FUZZ_CHECK(extract_landmarks(g_frame, t, g_settings.camera, &g_colours, &g_landmark_result) == Status::ok);
     FUZZ_CHECK(line_readings(g_line_result, g_settings.line_choice, &readings) == Status::ok);
     FUZZ_CHECK(g_robot_result.count == r.robots.count);
+    FUZZ_CHECK(g_landmark_result.sightings.count == r.landmarks.sightings.count);
+    for (int k = 0; k < g_landmark_result.sightings.count; ++k) {
+      const LandmarkSighting& sighting = g_landmark_result.sightings.sightings[k];
+      if (sighting.status == Status::ok && readings.landmark_count < kMaxReadings) {
+        readings.landmarks[readings.landmark_count++] = sighting.reading;
+      }
+    }
   }
   StepResult step{};
   FUZZ_CHECK(srl_step(input.odometry, readings, &g_alone, &g_filter_ws, &step) == s);

@@ -18,6 +18,8 @@ struct Ray {
 
 Status ray_of(const CameraTransform& transform, const CameraModel& camera, subpx_q8 px, subpx_q8 py, Ray* out) {
   constexpr int kUp = ground::kFinePixelShift - kSubpxShift;
+  constexpr subpx_q8 kFar = 4096 * kSubpxOne;  // far outside any image: no overflow below
+  if (px < -kFar || px > kFar || py < -kFar || py > kFar) return Status::outside_image;
   const std::int32_t x = px * (1 << kUp), y = py * (1 << kUp);
   if (!ground::in_image(camera, x, y)) return Status::outside_image;
   q30 u = 0, v = 0;

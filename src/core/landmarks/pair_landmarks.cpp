@@ -45,6 +45,14 @@ std::int32_t extent_squared(const Moments& m, std::int32_t a, std::int32_t b) {
   return static_cast<std::int32_t>(12 * round_shift(var, 2 * kQ14Shift) + kSubpxOne);
 }
 
+// A blob whose arithmetic below is defined: pixels in 1 .. the image, sums
+// of x and y within the image (then every product fits its type).
+bool plausible(const ColourBlob& b) {
+  const std::int32_t n = b.pixels;
+  return n >= 1 && n <= kImageWidth * kImageHeight && b.sum_x >= 0 && b.sum_x <= n * (kImageWidth - 1) &&
+         b.sum_y >= 0 && b.sum_y <= n * (kImageHeight - 1);
+}
+
 bool near(const ColourBlob& p, const ColourBlob& o) {
   return o.x_min - p.x_max - 1 <= kStackGapPx && p.x_min - o.x_max - 1 <= kStackGapPx &&
          o.y_min - p.y_max - 1 <= kStackGapPx && p.y_min - o.y_max - 1 <= kStackGapPx;
@@ -142,6 +150,9 @@ void describe(const ColourBlob& top, const ColourBlob& bottom, const Down& d, La
 
 Status pair_landmarks(const ColourBlobs& blobs, Angle phi, LandmarkSightings* out) noexcept {
   if (out == nullptr || blobs.count < 0 || blobs.count > kMaxColourBlobs) return Status::invalid_argument;
+  for (int i = 0; i < blobs.count; ++i) {
+    if (!plausible(blobs.blobs[i])) return Status::invalid_argument;
+  }
   Down d{0, 0};
   tilt::trig_of_step(tilt::step_of(phi), &d.c, &d.s);
   bool paired[kMaxColourBlobs] = {};
