@@ -27,6 +27,34 @@ LineResult g_line_result;
 RobotResult g_robot_result;
 ColourWorkspace g_colours;
 LandmarkResult g_landmark_result;
+
+// The stages alone, on a copy of the filter as it was: the same bits as
+// process_frame (s its status, r its result).
+void check_stages_alone(const FrameInput& input, const StepReadings& landmarks_only, Status s, const FrameResult& r) {
+  g_alone = g_before;
+  CameraTransform t{};
+  StepReadings readings = landmarks_only;
+  readings.line_count = 0;
+  if (camera_transform(g_settings.robot, input.head, input.legs, &t) == Status::ok) {
+    FUZZ_CHECK(extract_lines(g_frame, t, g_settings.camera, g_settings.lines, &g_lines, &g_line_result) == Status::ok);
+    FUZZ_CHECK(extract_robots(g_frame, t, g_settings.camera, g_settings.foot, &g_robots, &g_robot_result) == Status::ok);
+    FUZZ_CHECK(extract_landmarks(g_frame, t, g_settings.camera, &g_colours, &g_landmark_result) == Status::ok);
+    FUZZ_CHECK(line_readings(g_line_result, g_settings.line_choice, &readings) == Status::ok);
+    FUZZ_CHECK(g_robot_result.count == r.robots.count);
+    FUZZ_CHECK(g_landmark_result.sightings.count == r.landmarks.sightings.count);
+    for (int k = 0; k < g_landmark_result.sightings.count; ++k) {
+      const LandmarkSighting& sighting = g_landmark_result.sightings.sightings[k];
+      if (sighting.status == Status::ok && readings.landmark_count < kMaxReadings) {
+        readings.landmarks[readings.landmark_count++] = sighting.reading;
+      }
+    }
+  }
+  StepResult step{};
+  FUZZ_CHECK(srl_step(input.odometry, readings, &g_alone, &g_filter_ws, &step) == s);
+  FUZZ_CHECK(std::memcmp(&g_alone, &g_filter, sizeof g_filter) == 0);
+  FUZZ_CHECK(step.replaced == r.step.replaced && step.rejected == r.step.rejected);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -97,28 +125,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(from_an_observation);
   }
 
-  // The stages alone, on a copy of the filter as it was.
-  g_alone = g_before;
-  CameraTransform t{};
-  StepReadings readings = landmarks_only;
-  readings.line_count = 0;
-  if (camera_transform(g_settings.robot, input.head, input.legs, &t) == Status::ok) {
-    FUZZ_CHECK(extract_lines(g_frame, t, g_settings.camera, g_settings.lines, &g_lines, &g_line_result) == Status::ok);
-    FUZZ_CHECK(extract_robots(g_frame, t, g_settings.camera, g_settings.foot, &g_robots, &g_robot_result) == Status::ok);
-    FUZZ_CHECK(extract_landmarks(g_frame, t, g_settings.camera, &g_colours, &g_landmark_result) == Status::ok);
-    FUZZ_CHECK(line_readings(g_line_result, g_settings.line_choice, &readings) == Status::ok);
-    FUZZ_CHECK(g_robot_result.count == r.robots.count);
-    FUZZ_CHECK(g_landmark_result.sightings.count == r.landmarks.sightings.count);
-    for (int k = 0; k < g_landmark_result.sightings.count; ++k) {
-      const LandmarkSighting& sighting = g_landmark_result.sightings.sightings[k];
-      if (sighting.status == Status::ok && readings.landmark_count < kMaxReadings) {
-        readings.landmarks[readings.landmark_count++] = sighting.reading;
-      }
-    }
-  }
-  StepResult step{};
-  FUZZ_CHECK(srl_step(input.odometry, readings, &g_alone, &g_filter_ws, &step) == s);
-  FUZZ_CHECK(std::memcmp(&g_alone, &g_filter, sizeof g_filter) == 0);
-  FUZZ_CHECK(step.replaced == r.step.replaced && step.rejected == r.step.rejected);
+  check_stages_alone(input, landmarks_only, s, g_result);
   return 0;
 }
