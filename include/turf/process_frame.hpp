@@ -47,7 +47,7 @@ struct FrameSettings {
   LineParams lines;        // kDefaultLineParams
   FootRule foot;           // kDefaultFootRule
   LineChoice line_choice;  // LineChoice::nearest
-  bool read_landmarks;     // true: the frame's usable landmark sightings become readings
+  bool read_landmarks;     // true: the frame's usable landmark sightings become readings (false: not looked at, counts 0)
 };
 
 // The defaults above, with the camera model of `kind` (pinhole unless the
@@ -82,8 +82,9 @@ static_assert(sizeof(void*) != 4 || kFrameWorkspaceBytes == 85812, "docs/embeddi
 
 struct FrameResult {
   // camera_transform's status for the input's head and legs. Not ok (e.g.
-  // joint_out_of_range): the frame was not looked at (lines.count and
-  // robots.count are 0) and the step ran on the odometry alone.
+  // joint_out_of_range): the frame was not looked at (lines.count,
+  // robots.count and landmarks' counts are 0) and the step ran on the
+  // odometry and the caller's landmark readings alone.
   Status camera;
   CameraTransform transform;
   LineResult lines;       // extract_lines
