@@ -47,7 +47,9 @@ struct FrameSettings {
   LineParams lines;        // kDefaultLineParams
   FootRule foot;           // kDefaultFootRule
   LineChoice line_choice;  // LineChoice::nearest
-  bool read_landmarks;     // true: the frame's usable landmark sightings become readings (false: not looked at, counts 0)
+  // true: the frame's usable landmark sightings become readings (false: the
+  // landmark step is not run, its counts are 0).
+  bool read_landmarks;
 };
 
 // The defaults above, with the camera model of `kind` (pinhole unless the
