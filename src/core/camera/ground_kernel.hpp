@@ -31,6 +31,16 @@ constexpr std::int64_t ray_dot(const q30 (&row)[3], q30 u, q30 v) noexcept {
   return std::int64_t{row[0]} * kQ30One + std::int64_t{row[1]} * u + std::int64_t{row[2]} * v;
 }
 
+// An image point in q8 pixels to 1/65536 px; false when it is far outside
+// any image (4096 px), where the finer unit would overflow.
+inline bool fine_point(subpx_q8 x, subpx_q8 y, std::int32_t* fx, std::int32_t* fy) noexcept {
+  constexpr subpx_q8 kFar = 4096 * kSubpxOne;
+  if (x < -kFar || x > kFar || y < -kFar || y > kFar) return false;
+  *fx = x * (1 << (kFinePixelShift - kSubpxShift));
+  *fy = y * (1 << (kFinePixelShift - kSubpxShift));
+  return true;
+}
+
 // Whether an image point in 1/65536 px is in the image: the union of the
 // pixels, [-0.5, x_m + 0.5] x [-0.5, y_m + 0.5].
 constexpr bool in_image(const CameraModel& camera, std::int32_t x, std::int32_t y) noexcept {

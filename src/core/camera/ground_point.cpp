@@ -55,12 +55,9 @@ Status field_point(const CameraTransform& transform, const CameraModel& camera, 
 Status ground_point(const CameraTransform& transform, const CameraModel& camera, subpx_q8 x, subpx_q8 y,
                     GroundPoint* out) noexcept {
   if (out == nullptr) return Status::invalid_argument;
-  // Far outside any image (4096 px): rejected before 1/65536 px could overflow.
-  constexpr subpx_q8 kFar = 4096 * kSubpxOne;
-  if (x < -kFar || x > kFar || y < -kFar || y > kFar) return Status::outside_image;
-  constexpr int kUp = ground::kFinePixelShift - kSubpxShift;
-  std::int32_t gx = 0, gy = 0;
-  const Status s = ground::field_point(transform, camera, x * (1 << kUp), y * (1 << kUp), kMmShift, &gx, &gy);
+  std::int32_t fx = 0, fy = 0, gx = 0, gy = 0;
+  if (!ground::fine_point(x, y, &fx, &fy)) return Status::outside_image;
+  const Status s = ground::field_point(transform, camera, fx, fy, kMmShift, &gx, &gy);
   if (s == Status::ok) *out = GroundPoint{gx, gy};
   return s;
 }

@@ -17,11 +17,8 @@ struct Ray {
 };
 
 Status ray_of(const CameraTransform& transform, const CameraModel& camera, subpx_q8 px, subpx_q8 py, Ray* out) {
-  constexpr int kUp = ground::kFinePixelShift - kSubpxShift;
-  constexpr subpx_q8 kFar = 4096 * kSubpxOne;  // far outside any image: no overflow below
-  if (px < -kFar || px > kFar || py < -kFar || py > kFar) return Status::outside_image;
-  const std::int32_t x = px * (1 << kUp), y = py * (1 << kUp);
-  if (!ground::in_image(camera, x, y)) return Status::outside_image;
+  std::int32_t x = 0, y = 0;
+  if (!ground::fine_point(px, py, &x, &y) || !ground::in_image(camera, x, y)) return Status::outside_image;
   q30 u = 0, v = 0;
   ground::pixel_ray(camera, x, y, &u, &v);
   out->x = static_cast<q30>(round_shift(ground::ray_dot(transform.r[0], u, v), kQ30Shift));
