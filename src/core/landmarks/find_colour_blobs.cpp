@@ -11,6 +11,7 @@ namespace {
 
 using Run = ColourWorkspace::Run;
 constexpr int kWords = kImageWidth / 4;
+static_assert(kImageWidth % 8 == 0, "scan_row reads a row two 4-pixel words at a time");
 constexpr std::uint32_t kColourWord = 0x01010101u * kLandmarkColourBits;
 
 struct RunStore {
@@ -38,25 +39,39 @@ struct RunStore {
 // The colours' bits changing at pixel x of row y: runs start and end there
 // (in colour order, so that a row's runs are stored by x0, then colour).
 void change(RunStore* store, int y, int x, std::uint8_t was, std::uint8_t now) {
+  const auto flips = static_cast<std::uint8_t>(was ^ now);
   for (int k = 0; k < kLandmarkColours; ++k) {
-    const bool before = (was & kLandmarkColour[k]) != 0, here = (now & kLandmarkColour[k]) != 0;
-    if (before && !here) store->end(k, x - 1);
-    if (!before && here) store->start(k, y, x);
+    if ((flips & kLandmarkColour[k]) == 0) continue;
+    if ((was & kLandmarkColour[k]) != 0) {
+      store->end(k, x - 1);
+    } else {
+      store->start(k, y, x);
+    }
   }
 }
 
-// One row's runs, four pixels at a time where none starts or ends.
+std::uint32_t four_pixels(const std::uint8_t* row, int w) {
+  std::uint32_t four = 0;
+  __builtin_memcpy(&four, __builtin_assume_aligned(row + 4 * w, 4), sizeof four);
+  return four;
+}
+
+// One row's runs, four pixels at a time where none starts or ends (most
+// rows have no pillar colour at all: one pass over their words says so).
 void scan_row(const std::uint8_t* row, int y, RunStore* store) {
+  std::uint32_t any = 0;
+  for (int w = 0; w < kWords; w += 2) any |= four_pixels(row, w) | four_pixels(row, w + 1);
+  if ((any & kColourWord) == 0) return;
   std::uint8_t open = 0;
+  std::uint32_t open_four = 0;  // open in each byte
   for (int w = 0; w < kWords; ++w) {
-    std::uint32_t four = 0;
-    __builtin_memcpy(&four, __builtin_assume_aligned(row + 4 * w, 4), sizeof four);
-    if ((four & kColourWord) == 0x01010101u * open) continue;
+    if ((four_pixels(row, w) & kColourWord) == open_four) continue;
     for (int x = 4 * w; x < 4 * w + 4; ++x) {
       const auto here = static_cast<std::uint8_t>(row[x] & kLandmarkColourBits);
       if (here != open) change(store, y, x, open, here);
       open = here;
     }
+    open_four = 0x01010101u * open;
   }
   change(store, y, kImageWidth, open, 0);
 }
@@ -100,14 +115,17 @@ void add_run(const Run& r, ColourBlob* b) {
 
 // The groups of kMinBlobPixels or more, in the order of their roots: the
 // pixel counts first (in the roots' blob fields), then each group's blob.
+// A root is its group's first run (unite_rows keeps the smaller index), so
+// every parent precedes its run: in index order, one step reaches the root.
 void gather(Run* runs, int n, ColourBlobs* out) {
-  for (int i = 0; i < n; ++i) runs[i].blob = 0;
   for (int i = 0; i < n; ++i) {
-    Run& root = runs[find(runs, i)];
+    runs[i].parent = runs[runs[i].parent].parent;
+    runs[i].blob = 0;
+    Run& root = runs[runs[i].parent];
     root.blob = static_cast<std::int16_t>(root.blob + runs[i].x1 - runs[i].x0 + 1);
   }
   for (int i = 0; i < n; ++i) {
-    const int root = find(runs, i);
+    const int root = runs[i].parent;
     if (root == i) {
       const bool big = runs[i].blob >= kMinBlobPixels;
       if (big && out->count == kMaxColourBlobs) ++out->blobs_dropped;
