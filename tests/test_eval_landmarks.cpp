@@ -139,7 +139,7 @@ TEST(EvalLandmarks, TheBandsTheReadingsAndTheGoals) {
   LandmarksExperiment e;
   LandmarkFrame a = three_pillars();
   a.seen = {reading(1, 0.5, 1150), reading(0, 50.5, 1800), reading(2, -20, 0, Status::bands_disagree)};
-  a.seen[0].rule_mm[0] = 1150, a.seen[0].rule_mm[1] = 1320, a.seen[0].rule_mm[2] = 1045;
+  a.seen[0].rule_mm[0] = 1150, a.seen[0].rule_mm[1] = 1320, a.seen[0].rule_mm[2] = 1045, a.seen[0].rule_mm[3] = 1067;
   LandmarkFrame b = three_pillars();
   b.seen = {reading(2, 0.1, 1400)};  // pillar 1's place, the wrong name, 27 % off
   LandmarkFrame empty;
@@ -156,6 +156,7 @@ TEST(EvalLandmarks, TheBandsTheReadingsAndTheGoals) {
   EXPECT_DOUBLE_EQ(near.bearing_abs_deg.quantile(0.5), 0.3);
   EXPECT_EQ(near.rules_compared, 1);
   EXPECT_NEAR(near.rule_abs[1].quantile(0.5), 0.2, 1e-12);  // the boundary rule: 1320 of 1100
+  EXPECT_NEAR(near.rule_error[3].mean(), -0.03, 1e-12);  // the centres rule: 1067 of 1100, signed
   const LandmarksSummary& far = e.bands[landmark_band(1500)];  // pillar 2, twice, never found
   EXPECT_EQ(far.in_view, 2);
   EXPECT_EQ(far.found, 0);

@@ -23,14 +23,16 @@ namespace turf {
 namespace {
 
 constexpr const char* kCleanCorpus = "build/corpus-clean";
-constexpr ref::LandmarkDistanceRule kRules[3] = {ref::LandmarkDistanceRule::height,
-                                                 ref::LandmarkDistanceRule::boundary,
-                                                 ref::LandmarkDistanceRule::width};
-constexpr const char* kRuleNames[3] = {"height", "boundary", "width"};
+constexpr int kRuleCount = 4;
+constexpr ref::LandmarkDistanceRule kRules[kRuleCount] = {
+    ref::LandmarkDistanceRule::height, ref::LandmarkDistanceRule::boundary, ref::LandmarkDistanceRule::width,
+    ref::LandmarkDistanceRule::centres};
+constexpr const char* kRuleNames[kRuleCount] = {"height", "boundary", "width", "centres"};
 
 // The errors of one rule against the truth.
 struct Errors {
   std::vector<double> relative, bearing_deg;
+  double signed_sum = 0;  // of the relative errors: the rule's bias
   double worst_relative = 0;
   std::string worst_at;
 };
@@ -51,7 +53,7 @@ std::vector<std::string> truth_names(const host::Json& side) {
   return names;
 }
 
-void check_frame(const testing::CorpusFile& file, Errors (&errors)[3], long* named) {
+void check_frame(const testing::CorpusFile& file, Errors (&errors)[kRuleCount], long* named) {
   const host::Json& pose = file.side.at("truth").at("pose");
   const sim::FieldPose truth{pose.at("x_mm").get<double>(), pose.at("y_mm").get<double>(),
                              pose.at("theta_deg").get<double>()};
@@ -59,7 +61,7 @@ void check_frame(const testing::CorpusFile& file, Errors (&errors)[3], long* nam
   ref::Transform t{};
   ASSERT_EQ(ref::camera_transform(kErs1100, host::head_angles(file.reading), host::leg_heights(file.reading), &t),
             Status::ok);
-  for (int rule = 0; rule < 3; ++rule) {
+  for (int rule = 0; rule < kRuleCount; ++rule) {
     const ref::LandmarksD r = ref::extract_landmarks(file.frame, t, kErs1100Camera, file.kind, kRules[rule]);
     for (const ref::SightingD& s : r.sightings.sightings) {
       if (s.status != Status::ok) continue;
@@ -72,6 +74,7 @@ void check_frame(const testing::CorpusFile& file, Errors (&errors)[3], long* nam
       double xr = 0, yr = 0;
       sim::field_to_robot(truth, l.x / 65536.0, l.y / 65536.0, &xr, &yr);
       const double rel = std::fabs(s.distance_mm / std::hypot(xr, yr) - 1);
+      errors[rule].signed_sum += s.distance_mm / std::hypot(xr, yr) - 1;
       errors[rule].relative.push_back(rel);
       errors[rule].bearing_deg.push_back(
           std::fabs(std::remainder(s.bearing_deg - std::atan2(-xr, yr) * 180 / M_PI, 360.0)));
@@ -83,11 +86,13 @@ void check_frame(const testing::CorpusFile& file, Errors (&errors)[3], long* nam
   }
 }
 
-void print_errors(const char* dir, const Errors (&errors)[3]) {
-  std::printf("  %s, relative distance error (median, 90%%, worst) and bearing error (median, worst):\n", dir);
-  for (int rule = 0; rule < 3; ++rule) {
+void print_errors(const char* dir, const Errors (&errors)[kRuleCount]) {
+  std::printf("  %s, relative distance error (mean signed; |.| median, 90%%, worst) and bearing error (median, worst):\n",
+              dir);
+  for (int rule = 0; rule < kRuleCount; ++rule) {
     const Errors& e = errors[rule];
-    std::printf("    %-8s %zu readings: %.4f %.4f %.4f (%s); %.3f %.3f deg\n", kRuleNames[rule], e.relative.size(),
+    std::printf("    %-8s %zu readings: %+.4f; %.4f %.4f %.4f (%s); %.3f %.3f deg\n", kRuleNames[rule],
+                e.relative.size(), e.relative.empty() ? 0.0 : e.signed_sum / static_cast<double>(e.relative.size()),
                 quantile(e.relative, 0.5), quantile(e.relative, 0.9), e.worst_relative, e.worst_at.c_str(),
                 quantile(e.bearing_deg, 0.5), worst(e.bearing_deg));
   }
@@ -105,7 +110,7 @@ TEST(LandmarksReference, ReadingsAreThoseOfTheTruePose) {
     std::string error;
     ASSERT_TRUE(testing::corpus_names(dir, &names, &error)) << error;
     auto file = std::make_unique<testing::CorpusFile>();
-    Errors errors[3];
+    Errors errors[kRuleCount];
     long named = 0;
     for (std::size_t i = 0; i < names.size(); i += static_cast<std::size_t>(testing::corpus_stride())) {
       ASSERT_TRUE(testing::load_corpus_file(dir, names[i], file.get(), &error)) << error;

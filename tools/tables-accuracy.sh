@@ -234,17 +234,20 @@ table_landmarks_readings() {
 
 table_landmarks_rules() {
   local dir=${1:-build/accuracy}
-  header "distance [mm]" "sightings (noise / actual camera / clean)" "noise: height" "noise: boundary" "noise: width" \
-    "actual camera: height" "actual camera: boundary" "actual camera: width" "clean: height" "clean: boundary" \
-    "clean: width"
-  local q="$LANDMARK_ROWS"' | [.label, .rules.compared, .rules.height.median_abs_percent, .rules.height.p90_abs_percent,
-    .rules.boundary.median_abs_percent, .rules.boundary.p90_abs_percent, .rules.width.median_abs_percent,
-    .rules.width.p90_abs_percent] | map(tostring) | join(" ")'
+  local rules=(height boundary width centres) columns=() k r
+  for k in noise "actual camera" clean; do
+    for r in "${rules[@]}"; do columns+=("$k: $r"); done
+  done
+  header "distance [mm]" "sightings (noise / actual camera / clean)" "${columns[@]}"
+  local q="$LANDMARK_ROWS"' | [.label, .rules.compared'
+  for r in "${rules[@]}"; do q+=", .rules.$r.median_abs_percent, .rules.$r.p90_abs_percent"; done
+  q+='] | map(tostring) | join(" ")'
+  local n=$((2 + 2 * ${#rules[@]}))  # fields a run: the label, the count, then median and p90 a rule
   paste_runs "$dir" "$q" landmarks-corpus landmarks-corpus-actual-camera landmarks-corpus-clean | while read -r -a v; do
-    [ "${v[1]}" = 0 ] && [ "${v[9]}" = 0 ] && [ "${v[17]}" = 0 ] && continue
-    local cells=("${v[0]}" "${v[1]} / ${v[9]} / ${v[17]}") k r
-    for k in 0 8 16; do
-      for r in 2 4 6; do cells+=("$(pair 1 "${v[$((k + r))]}" "${v[$((k + r + 1))]}")"); done
+    [ "${v[1]}" = 0 ] && [ "${v[$((1 + n))]}" = 0 ] && [ "${v[$((1 + 2 * n))]}" = 0 ] && continue
+    local cells=("${v[0]}" "${v[1]} / ${v[$((1 + n))]} / ${v[$((1 + 2 * n))]}")
+    for k in 0 "$n" $((2 * n)); do
+      for ((r = 2; r < n; r += 2)); do cells+=("$(pair 1 "${v[$((k + r))]}" "${v[$((k + r + 1))]}")"); done
     done
     row "${cells[@]}"
   done

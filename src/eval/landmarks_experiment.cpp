@@ -13,7 +13,8 @@ namespace eval {
 const EnumName<ref::LandmarkDistanceRule> kLandmarkRuleNames[kLandmarkRules] = {
     {ref::LandmarkDistanceRule::height, "height"},
     {ref::LandmarkDistanceRule::boundary, "boundary"},
-    {ref::LandmarkDistanceRule::width, "width"}};
+    {ref::LandmarkDistanceRule::width, "width"},
+    {ref::LandmarkDistanceRule::centres, "centres"}};
 
 double bearing_difference_deg(double a, double b) {
   const double d = std::fmod(a - b, 360.0);
@@ -210,7 +211,11 @@ void add_pillar(const LandmarkFrame& frame, int k, LandmarksSummary* s) {
   for (const double d : m->rule_mm) all_rules = all_rules && std::isfinite(d);
   if (!all_rules) return;
   ++s->rules_compared;
-  for (int r = 0; r < kLandmarkRules; ++r) s->rule_abs[r].add(std::fabs(m->rule_mm[r] - p.distance_mm) / p.distance_mm);
+  for (int r = 0; r < kLandmarkRules; ++r) {
+    const double error = (m->rule_mm[r] - p.distance_mm) / p.distance_mm;
+    s->rule_abs[r].add(std::fabs(error));
+    s->rule_error[r].add(error);
+  }
 }
 
 void add_frame(const LandmarkFrame& frame, LandmarkReadings* r) {

@@ -35,8 +35,8 @@ constexpr double kLandmarkGoalWithinShare = 0.90;    // of the pillars in view
 constexpr double kLandmarkGoalNotInViewShare = 0.01;  // of the usable readings (every distance)
 
 // The reference's distance rules (docs/landmarks.md, "Why the apparent height").
-constexpr int kLandmarkRules = 3;
-extern const EnumName<ref::LandmarkDistanceRule> kLandmarkRuleNames[kLandmarkRules];  // height, boundary, width
+constexpr int kLandmarkRules = 4;
+extern const EnumName<ref::LandmarkDistanceRule> kLandmarkRuleNames[kLandmarkRules];  // height, boundary, width, centres
 
 // One pillar (kLandmarks[k]) in one frame, from the truth.
 struct PillarTruth {
@@ -61,7 +61,7 @@ struct LandmarkSeen {
   double centre[2] = {0, 0};                // M, where the bands meet (px)
   int pillar = -1;                          // the pillar in view it is matched to, or -1
   bool named_right = false;                 // usable, its pillar in truth.landmarks within kLandmarkPlaceDeg
-  double rule_mm[kLandmarkRules] = {kNaN, kNaN, kNaN};  // the reference's distance by each rule (NaN: none)
+  double rule_mm[kLandmarkRules] = {kNaN, kNaN, kNaN, kNaN};  // the reference's distance by each rule (NaN: none)
   bool usable() const { return status == Status::ok; }
 };
 
@@ -97,8 +97,9 @@ double bearing_difference_deg(double a, double b);
 struct LandmarksSummary {
   int in_view = 0, found = 0, right = 0, within = 0;  // found: a sighting matched
   Stat bearing_abs_deg, error, error_abs;             // of the found: |bearing error|, relative distance error
-  int rules_compared = 0;                             // found, measured by all three rules
+  int rules_compared = 0;                             // found, measured by every rule
   Stat rule_abs[kLandmarkRules];                      // of those: |relative error| by each rule
+  Stat rule_error[kLandmarkRules];                    // and the relative error (its mean: the rule's bias)
   // The pillars not found, by why: the status of an unusable sighting naming
   // it, else the image tilt's when not ok, else not_seen.
   std::map<std::string, int> missed;

@@ -38,7 +38,8 @@ Json rules_json(const LandmarksSummary& s) {
   Json out = {{"compared", s.rules_compared}};
   for (int r = 0; r < kLandmarkRules; ++r) {
     out[kLandmarkRuleNames[r].name] = Json{{"median_abs_percent", num(100 * s.rule_abs[r].quantile(0.5))},
-                                           {"p90_abs_percent", num(100 * s.rule_abs[r].quantile(0.9))}};
+                                           {"p90_abs_percent", num(100 * s.rule_abs[r].quantile(0.9))},
+                                           {"mean_percent", num(100 * s.rule_error[r].mean())}};
   }
   return out;
 }
@@ -142,7 +143,10 @@ std::vector<std::string> markdown_row(const std::string& key, const LandmarksSum
 
 std::vector<std::string> rules_row(const std::string& key, const LandmarksSummary& s) {
   std::vector<std::string> row = {key, cell(s.rules_compared)};
-  for (const Stat& r : s.rule_abs) row.push_back(fmt(100 * r.quantile(0.5), 1) + ", " + fmt(100 * r.quantile(0.9), 1));
+  for (int r = 0; r < kLandmarkRules; ++r) {
+    row.push_back(fmt(100 * s.rule_abs[r].quantile(0.5), 1) + ", " + fmt(100 * s.rule_abs[r].quantile(0.9), 1) + ", " +
+                  fmt(100 * s.rule_error[r].mean(), 1));
+  }
   return row;
 }
 
@@ -152,8 +156,9 @@ std::string landmarks_experiment_markdown(const LandmarksExperiment& e) {
   Table t({"distance [mm]", "pillars in view", "found", "right identity, of found", "bearing error median, p95 [deg]",
            "distance error median abs, mean [%]", "within 10 %, of in view", "within 10 %, of found",
            "not found: why"});
-  Table rules({"distance [mm]", "sightings compared", "height: median, p90 abs error [%]",
-               "boundary: median, p90 [%]", "width: median, p90 [%]"});
+  std::vector<std::string> rule_columns = {"distance [mm]", "sightings compared"};
+  for (const auto& r : kLandmarkRuleNames) rule_columns.push_back(std::string(r.name) + ": median, p90 abs, mean [%]");
+  Table rules(rule_columns);
   for (int b = 0; b < kLandmarkBands; ++b) {
     t.row(markdown_row(band_label(b), e.bands[b]));
     rules.row(rules_row(band_label(b), e.bands[b]));
@@ -177,10 +182,13 @@ std::string landmarks_experiment_markdown(const LandmarksExperiment& e) {
 }
 
 std::string landmarks_experiment_csv(const LandmarksExperiment& e) {
-  Table t({"from_mm", "to_mm", "pillars_in_view", "found", "right_identity", "bearing_error_median_deg",
+  std::vector<std::string> columns = {"from_mm", "to_mm", "pillars_in_view", "found", "right_identity", "bearing_error_median_deg",
            "bearing_error_p95_deg", "distance_error_median_abs_percent", "distance_error_mean_percent",
-           "within_10_percent", "rules_compared", "height_median_percent", "height_p90_percent",
-           "boundary_median_percent", "boundary_p90_percent", "width_median_percent", "width_p90_percent"});
+           "within_10_percent", "rules_compared"};
+  for (const auto& r : kLandmarkRuleNames) {
+    for (const char* what : {"_median_percent", "_p90_percent", "_mean_percent"}) columns.push_back(r.name + std::string(what));
+  }
+  Table t(columns);
   for (int b = 0; b < kLandmarkBands; ++b) {
     const LandmarksSummary& s = e.bands[b];
     std::vector<std::string> row = {fmt(kLandmarkBandFromMm[b], 0),
@@ -194,9 +202,10 @@ std::string landmarks_experiment_csv(const LandmarksExperiment& e) {
                                     fmt(100 * s.error.mean(), 4),
                                     cell(s.within),
                                     cell(s.rules_compared)};
-    for (const Stat& r : s.rule_abs) {
-      row.push_back(fmt(100 * r.quantile(0.5), 4));
-      row.push_back(fmt(100 * r.quantile(0.9), 4));
+    for (int r = 0; r < kLandmarkRules; ++r) {
+      row.push_back(fmt(100 * s.rule_abs[r].quantile(0.5), 4));
+      row.push_back(fmt(100 * s.rule_abs[r].quantile(0.9), 4));
+      row.push_back(fmt(100 * s.rule_error[r].mean(), 4));
     }
     t.row(std::move(row));
   }

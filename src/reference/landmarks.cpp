@@ -205,6 +205,10 @@ SightingD make_sighting(const ColourBlobsD& blobs, int top, int bottom, const Do
   out.bottom_y = px(by);
   out.centre_x = px(half_up(tx + bx, 2));
   out.centre_y = px(half_up(ty + by, 2));
+  out.top_mx = px(mt.mx);
+  out.top_my = px(mt.my);
+  out.bottom_mx = px(mb.mx);
+  out.bottom_my = px(mb.my);
   // Half the bands' mean width across (c, s), for the width rule (the root of q8 px^2 is in 1/16 px).
   const double half_w =
       (std::sqrt(static_cast<double>(mt.width2)) + std::sqrt(static_cast<double>(mb.width2))) / 16.0 / 4.0;
@@ -259,13 +263,15 @@ Status axis_distance(const Transform& transform, const CameraConstants& camera, 
     *d = d_front + front_depth_mm();
     return Status::ok;
   }
-  const RayD t = ray(transform, camera, kind, s.top_x, s.top_y);
-  const RayD b = ray(transform, camera, kind, s.bottom_x, s.bottom_y);
+  // The outer edges (200 mm apart in height) or, by the centres rule, the bands' centroids (100 mm apart).
+  const bool centres = rule == LandmarkDistanceRule::centres;
+  const RayD t = ray(transform, camera, kind, centres ? s.top_mx : s.top_x, centres ? s.top_my : s.top_y);
+  const RayD b = ray(transform, camera, kind, centres ? s.bottom_mx : s.bottom_x, centres ? s.bottom_my : s.bottom_y);
   if (t.horizontal < 0x1p-30 || b.horizontal < 0x1p-30) return Status::domain_error;  // a vertical ray, as M's
   if (tan_overflows(t) || tan_overflows(b)) return Status::overflow;
   const double tan_t = t.z / t.horizontal, tan_b = b.z / b.horizontal;
   if (tan_t <= tan_b) return Status::domain_error;
-  *d = mm(kLandmarkBandsHeight) / (tan_t - tan_b) + front_depth_mm();
+  *d = (centres ? mm(kLandmarkBandsHeight) / 2 : mm(kLandmarkBandsHeight)) / (tan_t - tan_b) + front_depth_mm();
   return Status::ok;
 }
 

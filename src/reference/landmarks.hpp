@@ -32,11 +32,12 @@ ColourBlobsD from_core(const ColourBlobs& blobs);
 
 // How the distance is taken from the pillar's shape (docs/landmarks.md,
 // "Why the apparent height"): the core uses `height`.
-enum class LandmarkDistanceRule { height, boundary, width };
+enum class LandmarkDistanceRule { height, boundary, width, centres };
 
 struct SightingD {
   int landmark, top_blob, bottom_blob, pixels;
   double top_x, top_y, bottom_x, bottom_y, centre_x, centre_y;  // pixels
+  double top_mx, top_my, bottom_mx, bottom_my;  // the bands' centroids (pixels): the centres rule's rays
   // (w / 2)(cos phi, sin phi), w the mean of the bands' widths: the width rule's
   // rays are those of centre -+ this (pixels).
   double half_width_x, half_width_y;
