@@ -173,7 +173,8 @@ TEST(LocalizationDifferential, LandmarkLikelihoodsWithinTheStatedBound) {
   EXPECT_LE(t.worst_rel, 0.015);
   EXPECT_EQ(t.zero_where_ref_matters, 0);
   EXPECT_LE(t.worst_abs_share, 2e-3);
-  EXPECT_LE(t.worst_best_rel, 1e-3);  // sigma_d on the 1/16 mm grid, 2 pi as 710 / 113
+  // sigma_d on the 1/16 mm grid: half a unit in 320 at the 20 mm floor, 1.56e-3 (2 pi as 710 / 113: 8.5e-8).
+  EXPECT_LE(t.worst_best_rel, 1.6e-3);
 }
 
 // ------------------------------------------------------------------ normalize, re-place, estimate

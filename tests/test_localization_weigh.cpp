@@ -152,11 +152,13 @@ TEST(Localization, LandmarkLikelihoodPeaksAtTheTruth) {
   const Pose at{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
   likelihood_q31 l0 = 0, l1 = 0, l2 = 0;
   ASSERT_EQ(landmark_likelihood(at, r, kDefaultFilterParams, &l0), Status::ok);
-  const double d = mm_of(r.distance), sd = 0.15 * d, sb = 5.0;
+  const double d = mm_of(r.distance), sd = kDefaultFilterParams.landmark_distance_sd / 65536.0 * d,
+               sb = kDefaultFilterParams.landmark_bearing_sd_deg_q16 / 65536.0;
+  ASSERT_GT(sd, kDefaultFilterParams.landmark_distance_sd_min / 16.0);  // the share, not the floor, at this distance
   const double peak = 1.0 / (2 * kPi * sd * sb) * 2147483648.0;
   EXPECT_NEAR(l0, peak, peak * 3e-3);
   // Turned by one bearing sd: exp(-1/2).
-  ASSERT_EQ(landmark_likelihood(Pose{at.x, at.y, angle_of(truth.theta + 5)}, r, kDefaultFilterParams, &l1),
+  ASSERT_EQ(landmark_likelihood(Pose{at.x, at.y, angle_of(truth.theta + sb)}, r, kDefaultFilterParams, &l1),
             Status::ok);
   EXPECT_NEAR(l1, peak * std::exp(-0.5), peak * 5e-3);
   // Another landmark's reading from here: nothing.

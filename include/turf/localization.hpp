@@ -109,8 +109,8 @@ struct FilterParams {
   // Landmark reading noise (weigh_landmark): bearing sd (1 .. 90 deg),
   // distance sd as a share of the distance (0 .. 1], and a floor for the
   // distance's sd (20 .. 1000 mm).
-  std::int32_t landmark_bearing_sd_deg_q16;  // 5 deg
-  uq16 landmark_distance_sd;                 // 0.15: 15 % of the distance
+  std::int32_t landmark_bearing_sd_deg_q16;  // 2 deg
+  uq16 landmark_distance_sd;                 // 0.05: 5 % of the distance
   mm_q4 landmark_distance_sd_min;            // 20 mm
   // Reset, after a landmark reading (and after a wall/line reading: line_reset).
   ResetRule reset;

@@ -28,6 +28,8 @@ struct SimulateOptions {
   double line_gate_mm = 0;
   bool kinds_known = true, printed_stop_rule = false;
   ResetRule line_reset = ResetRule::never;
+  // The filter's landmark noise model (FilterParams); negative: the library's default.
+  double landmark_bearing_sd_deg = -1, landmark_distance_sd = -1;
   // avoid-*
   double minutes = -1;  // -1: the task's default
 };
@@ -83,6 +85,13 @@ int return_task(const SimulateOptions& o) {
   e.options.line_gate_mm = o.line_gate_mm;
   e.options.model_kinds_known = o.kinds_known;
   e.options.filter.line_reset = o.line_reset;
+  // Within the options' ranges (1 .. 90 deg, (0, 1]), so the q16 values fit and pass check_filter_params.
+  if (o.landmark_bearing_sd_deg > 0) {
+    e.options.filter.landmark_bearing_sd_deg_q16 = static_cast<std::int32_t>(o.landmark_bearing_sd_deg * 65536 + 0.5);
+  }
+  if (o.landmark_distance_sd > 0) {
+    e.options.filter.landmark_distance_sd = static_cast<uq16>(o.landmark_distance_sd * 65536 + 0.5);
+  }
   if (o.printed_stop_rule) e.options.stop_max_sd_mm = 0;
   e.runs = o.runs;
   e.jobs = o.jobs;
@@ -163,6 +172,14 @@ void add_return_options(CLI::App* app, SimulateOptions* o) {
          "alone)")
       ->type_name("guarded|printed")
       ->check(CLI::IsMember({"guarded", "printed"}));
+  app->add_option("--landmark-bearing-sd", o->landmark_bearing_sd_deg,
+                  "the filter's landmark bearing sd in degrees (default: the library's, 2)")
+      ->type_name("DEG")
+      ->check(CLI::Range(1.0, 90.0));
+  app->add_option("--landmark-distance-sd", o->landmark_distance_sd,
+                  "the filter's landmark distance sd as a share of the distance (default: the library's, 0.05)")
+      ->type_name("SHARE")
+      ->check(CLI::Range(0.0001, 1.0));
 }
 
 }  // namespace

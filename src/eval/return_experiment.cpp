@@ -86,6 +86,8 @@ Json return_json(const ReturnExperiment& e, const std::vector<sim::ReturnRun>& r
               {"line_reset", enum_name(o.filter.line_reset)},
               {"line_gate_mm", num(o.line_gate_mm)},
               {"stop_rule", o.stop_max_sd_mm > 0 ? "guarded" : "printed"},
+              {"landmark_bearing_sd_deg", num(o.filter.landmark_bearing_sd_deg_q16 / 65536.0)},
+              {"landmark_distance_sd", num(o.filter.landmark_distance_sd / 65536.0)},
               {"runs", std::move(list)},
               {"summary",
                {{"runs", n},

@@ -14,8 +14,8 @@ constexpr FilterParams kDefaultFilterParams = {
     6554,              // translation_noise 0.10 (q16): 10 % of the step's length
     2 * kQ16One,       // rotation_noise: 2 deg a step
     6554,              // rotation_per_turn 0.10 (q16): 10 % of the step's turn
-    5 * kQ16One,       // landmark bearing sd 5 deg
-    9830,              // landmark distance sd 0.15 (q16): 15 % of the distance
+    2 * kQ16One,       // landmark bearing sd 2 deg (docs/localization.md: measured)
+    3277,              // landmark distance sd 0.05 (q16): 5 % of the distance
     20 * kMmOne,       // landmark distance sd at least 20 mm
     ResetRule::lenser,
     655,               // Lenser's threshold: 0.01 (q16) of the reading's best likelihood

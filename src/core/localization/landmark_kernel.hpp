@@ -37,8 +37,8 @@ inline std::uint32_t distance_sd(const LandmarkContext& c, std::uint32_t d) noex
 // At a distance: 1 / (sqrt 2 sigma_d) per 1/16 mm in q30 (one division:
 // sigma_d >= 20 mm, so it is < 2^22) and the peak 1 / (2 pi sigma_d sigma_b)
 // as a likelihood_q31 from it by one multiply (relative error below 1 /
-// that quotient, the division's truncation: 1.1e-5 for a distance across
-// the field at the default 15 %), capped at 2^24 - 1 (the format's bound;
+// that quotient, the division's truncation: 3.7e-6 for a distance across
+// the field at the default 5 %), capped at 2^24 - 1 (the format's bound;
 // reached only with both sds at their smallest).
 struct DistanceNoise {
   std::uint32_t inv_q30;
