@@ -289,7 +289,7 @@ ROBOTS_STRIDE := 10
 LANDMARKS_STRIDE := 10
 
 # One call a frame: every FRAME_STRIDE-th corpus frame, with the library's
-# line reset and with none (about 1.5 min each traced).
+# line reset (none after walls/lines) and with Lenser's (about 1.5 min each traced).
 FRAME_STRIDE := 10
 
 cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/corpus.pack build/mipsel/turf_firmware
@@ -307,7 +307,7 @@ cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/c
 	@bench/srl_cycles build/mipsel/cycle_harness
 	@echo "== VR4300 cycles of one call a frame, process_frame, and its stages (build/mipsel/turf_firmware; bench/frame_cycles)"
 	@bench/frame_cycles build/mipsel/turf_firmware build/corpus.pack $(FRAME_STRIDE) 2>/dev/null
-	@bench/frame_cycles build/mipsel/turf_firmware build/corpus.pack $(FRAME_STRIDE) never 2>/dev/null
+	@bench/frame_cycles build/mipsel/turf_firmware build/corpus.pack $(FRAME_STRIDE) lenser 2>/dev/null
 	@echo "== memory of the core on the target (make size)"
 	@$(SIZE_REPORT) 2>/dev/null
 

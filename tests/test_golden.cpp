@@ -328,8 +328,8 @@ const Golden kGolden[] = {
     {"extract_lines", digest_lines, 0x1930ed3e9b295de4ull},
     {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
     {"extract_landmarks", digest_landmarks, 0x5782dea0b919ec47ull},
-    {"srl", digest_srl, 0x8d073ead03e30efcull},
-    {"process_frame", digest_process_frame, 0x2c9f64e2e659da86ull},
+    {"srl", digest_srl, 0x0a1f94a43f594f09ull},
+    {"process_frame", digest_process_frame, 0xd1767b49945e5bf7ull},
 };
 
 // The corpus frames the extract_lines digest is over.

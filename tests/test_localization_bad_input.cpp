@@ -61,12 +61,18 @@ TEST(Localization, AllZeroWeightsAreAStatusOrAReset) {
   EXPECT_EQ(replace_particles(fx.filter.get(), fx.workspace.get()), Status::domain_error);
   EXPECT_EQ(estimate_pose(*fx.filter, &e), Status::domain_error);
   EXPECT_EQ(std::memcmp(copy.get(), fx.filter.get(), sizeof(ParticleFilter)), 0);
-  // A step with a reading: no particle can have made it, so all are re-placed from it.
+  // A step with a wall/line reading, by the default rule (never): nothing is
+  // re-placed, so the estimate stays undefined and the step says so.
   const TruePose truth{100, 100, 45};
   StepReadings r{};
   r.line_count = 1;
   r.lines[0] = exact_line_reading(truth, nearest_line(truth, true), LineKind::wall);
   StepResult out{};
+  EXPECT_EQ(srl_step(Odometry{}, r, fx.filter.get(), fx.workspace.get(), &out), Status::domain_error);
+  EXPECT_EQ(out.replaced, 0);
+  EXPECT_EQ(weight_sum(*fx.filter), 0u);
+  // By Lenser's rule no particle can have made it, so all are re-placed from it.
+  fx.filter->params.line_reset = ResetRule::lenser;
   ASSERT_EQ(srl_step(Odometry{}, r, fx.filter.get(), fx.workspace.get(), &out), Status::ok);
   EXPECT_EQ(out.replaced, kParticleCount);
   EXPECT_GT(weight_sum(*fx.filter), 0u);
@@ -79,12 +85,20 @@ TEST(Localization, AnAbsurdReadingIsCountedAndChangesNoWeight) {
   r.line_count = 1;
   r.lines[0] = LineReading{LineKind::unknown, q4(100000), angle_of(10)};  // 100 m
   StepResult out{};
+  // The default rule for walls/lines (never) tries no reset: nothing to count.
+  ASSERT_EQ(srl_step(Odometry{}, r, fx.filter.get(), fx.workspace.get(), &out), Status::ok);
+  EXPECT_EQ(out.rejected, 0);
+  EXPECT_EQ(out.replaced, 0);
+  for (const Particle& p : fx.filter->particles) EXPECT_EQ(p.weight, kWeightTotal / kParticleCount);
+  // Lenser's rule tries one and draws no sample from it: counted.
+  fx.filter->params.line_reset = ResetRule::lenser;
   ASSERT_EQ(srl_step(Odometry{}, r, fx.filter.get(), fx.workspace.get(), &out), Status::ok);
   EXPECT_EQ(out.rejected, 1);
   EXPECT_EQ(out.replaced, 0);
   for (const Particle& p : fx.filter->particles) EXPECT_EQ(p.weight, kWeightTotal / kParticleCount);
   // A reading with no candidate in reach but possible in the field (a wall
-  // 1.5 m away while every particle sits at the centre facing it) re-places samples.
+  // 1.5 m away while every particle sits at the centre facing it) re-places
+  // samples by Lenser's rule.
   for (Particle& p : fx.filter->particles) p.pose = Pose{0, 0, Angle{0}};
   r.lines[0] = LineReading{LineKind::wall, q4(250), Angle{0}};
   ASSERT_EQ(srl_step(Odometry{}, r, fx.filter.get(), fx.workspace.get(), &out), Status::ok);

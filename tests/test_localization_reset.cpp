@@ -80,17 +80,17 @@ TEST(Localization, ResetRulesReplaceTheDocumentedCounts) {
   EXPECT_EQ(replaced, kParticleCount);
   EXPECT_EQ(fx.filter->resets, kParticleCount);
   // Lenser: N (1 - mean / threshold), threshold = 0.01 best.
-  ASSERT_EQ(init_uniform(3, kDefaultFilterParams, fx.filter.get()), Status::ok);
+  FilterParams lenser = kDefaultFilterParams;
+  lenser.line_reset = ResetRule::lenser;
+  ASSERT_EQ(init_uniform(3, lenser, fx.filter.get()), Status::ok);
   const likelihood_q31 best = 6553600;  // threshold (best * 655) >> 16 = 65500
   ASSERT_EQ(reset_from_line(r, WeighResult{16375, best, 100}, fx.filter.get(), &replaced), Status::ok);
   EXPECT_EQ(replaced, kParticleCount - 100);  // mean / threshold = 1/4
   ASSERT_EQ(reset_from_line(r, WeighResult{65500, best, 100}, fx.filter.get(), &replaced), Status::ok);
   EXPECT_EQ(replaced, 0);
-  // Never: none, even when no particle could have made the reading; each
-  // kind of reading follows its own rule.
-  FilterParams never = kDefaultFilterParams;
-  never.line_reset = ResetRule::never;
-  ASSERT_EQ(init_uniform(3, never, fx.filter.get()), Status::ok);
+  // Never (the default for walls and lines): none, even when no particle
+  // could have made the reading; each kind of reading follows its own rule.
+  ASSERT_EQ(init_uniform(3, kDefaultFilterParams, fx.filter.get()), Status::ok);
   const ParticleFilter before = *fx.filter;
   ASSERT_EQ(reset_from_line(r, WeighResult{0, 1000, 0}, fx.filter.get(), &replaced), Status::ok);
   EXPECT_EQ(replaced, 0);

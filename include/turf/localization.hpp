@@ -128,10 +128,11 @@ struct FilterParams {
   // still (a standing robot's body still sways; without it a cloud that
   // does not move collapses onto one sample): 2 mm. 0 .. 100 mm.
   mm_q4 translation_noise_min;
-  // The reset after a wall/line reading: lenser by default. A line's reading
+  // The reset after a wall/line reading: never by default. A line's reading
   // places a robot anywhere along three (or eleven) lines, so samples drawn
   // from it can land on the wrong one (thesis sec. 6.3's line confusion);
-  // never keeps the samples (docs/experiments.md measures the three rules).
+  // never keeps the samples, the best of the three rules in the closed loop
+  // (docs/experiments.md, "Line confusion": 31 mm against 411 mm for lenser).
   ResetRule line_reset;
 };
 extern const FilterParams kDefaultFilterParams;

@@ -1,4 +1,4 @@
-// turf localize LOG.jsonl|- [--seed S] [--reset R] [--replace R] [--stop-on-error]
+// turf localize LOG.jsonl|- [--seed S] [--reset R] [--line-reset R] [--replace R] [--stop-on-error]
 //                [--particles-out DIR]: Sensor Resetting Localization (thesis ch. 4)
 // over a log of walking steps, one JSON line a step (eval/localize_run.hpp).
 #include <cstdio>
@@ -68,14 +68,16 @@ void add_localize_command(CLI::App* app, int* exit_status) {
       ->type_name("S")
       ->check(CLI::Range(0.0, 4294967295.0));
   app->add_option_function<std::string>(
-         "--reset",
-         [o](const std::string& r) {
-           enum_from_name(r.c_str(), &o->run.params.reset);
-           o->run.params.line_reset = o->run.params.reset;
-         },
-         "which samples a poor reading re-places (default lenser)")
+         "--reset", [o](const std::string& r) { enum_from_name(r.c_str(), &o->run.params.reset); },
+         "which samples a poorly explained landmark reading re-places (default lenser)")
       ->type_name("thesis|lenser")
       ->check(CLI::IsMember({"thesis", "lenser"}));
+  app->add_option_function<std::string>(
+         "--line-reset", [o](const std::string& r) { enum_from_name(r.c_str(), &o->run.params.line_reset); },
+         "the same after a wall/line reading (default never: the reading re-places no sample; docs/experiments.md, "
+         "\"Line confusion\")")
+      ->type_name("thesis|lenser|never")
+      ->check(CLI::IsMember({"thesis", "lenser", "never"}));
   app->add_option_function<std::string>(
          "--replace",
          [o](const std::string& r) {

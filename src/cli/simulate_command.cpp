@@ -27,7 +27,7 @@ struct SimulateOptions {
   int jobs = eval::available_cores();
   double line_gate_mm = 0;
   bool kinds_known = true, printed_stop_rule = false;
-  ResetRule line_reset = ResetRule::never;
+  ResetRule line_reset = kDefaultFilterParams.line_reset;
   // The filter's landmark noise model (FilterParams); negative: the library's default.
   double landmark_bearing_sd_deg = -1, landmark_distance_sd = -1;
   // avoid-*
@@ -160,7 +160,7 @@ void add_return_options(CLI::App* app, SimulateOptions* o) {
       ->check(CLI::IsMember({"known", "unknown"}));
   add_choice(app, "--line-reset", &o->line_reset, kResetRuleNames,
              "the reset after a wall/line reading: the thesis's (all samples when every weight is 0), Lenser's, or "
-             "none (default: a reading no sample explains is dropped); landmarks keep Lenser's");
+             "none (default, the library's: a reading no sample explains is dropped); landmarks keep Lenser's");
   app->add_option("--line-gate", o->line_gate_mm,
                   "weigh walls/lines only while the estimate's spread is below MM (the thesis's remedy for line "
                   "confusion, sec. 6.3 b); default 0: always")

@@ -139,12 +139,6 @@ const EnumName<ReturnCondition> kReturnConditionNames[4] = {{ReturnCondition::de
                                                              {ReturnCondition::lines, "lines"},
                                                              {ReturnCondition::both, "both"}};
 
-FilterParams simulation_filter_params() {
-  FilterParams p = kDefaultFilterParams;
-  p.line_reset = ResetRule::never;
-  return p;
-}
-
 Command return_behaviour(const FieldPose& e, bool obstacle, double obstacle_x) {
   if (obstacle) return side_step(obstacle_x >= 0 ? -1.0 : 1.0);
   double desired = std::atan2(-e.y_mm, std::max(kGoalX - e.x_mm, 300.0)) * 180.0 / kPi;

@@ -41,8 +41,6 @@ constexpr double kSettledSeconds = 5.0;
 // its spread sqrt(sd_x^2 + sd_y^2) is below kConfusionSpreadMm.
 constexpr double kConfusionErrorMm = 500.0, kConfusionSpreadMm = 100.0;
 
-FilterParams simulation_filter_params();
-
 struct ReturnOptions {
   ReturnCondition condition = ReturnCondition::lines;
   ObserveMode observe = ObserveMode::model;
@@ -58,9 +56,9 @@ struct ReturnOptions {
   // sd x > 870 alone, which a reset spreading the samples over the field
   // meets anywhere; docs/experiments.md).
   double stop_max_sd_mm = 300;
-  // The filter: the library's defaults, but a wall/line reading never resets
-  // (ResetRule::never: the remedy for line confusion, docs/experiments.md).
-  FilterParams filter = simulation_filter_params();
+  // The filter: the library's defaults (a wall/line reading re-places no
+  // sample, ResetRule::never: the remedy for line confusion, docs/experiments.md).
+  FilterParams filter = kDefaultFilterParams;
   GaitModel gait;
   RenderSettings render = RenderSettings::thesis_conditions();
   bool trace = false;  // keep every step, with its particles (for the pictures)

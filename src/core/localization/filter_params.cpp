@@ -22,7 +22,7 @@ constexpr FilterParams kDefaultFilterParams = {
     8,                 // draw_attempts
     32768,             // replace_below_ess 0.5 (q16): re-place when fewer than 200 samples carry the weight
     2 * kMmOne,        // translation_noise_min: 2 mm
-    ResetRule::lenser,  // line_reset
+    ResetRule::never,  // line_reset: a wall/line reading re-places nothing (docs/experiments.md, "Line confusion")
 };
 
 Status check_filter_params(const FilterParams& p) noexcept {
