@@ -87,7 +87,8 @@ void check_frame(const testing::CorpusFile& file, Errors (&errors)[kRuleCount], 
 }
 
 void print_errors(const char* dir, const Errors (&errors)[kRuleCount]) {
-  std::printf("  %s, relative distance error (mean signed; |.| median, 90%%, worst) and bearing error (median, worst):\n",
+  std::printf("  %s, relative distance error (mean signed; |.| median, 90%%, worst) and bearing error (median, "
+              "worst):\n",
               dir);
   for (int rule = 0; rule < kRuleCount; ++rule) {
     const Errors& e = errors[rule];

@@ -36,7 +36,8 @@ constexpr double kLandmarkGoalNotInViewShare = 0.01;  // of the usable readings 
 
 // The reference's distance rules (docs/landmarks.md, "Why the apparent height").
 constexpr int kLandmarkRules = 4;
-extern const EnumName<ref::LandmarkDistanceRule> kLandmarkRuleNames[kLandmarkRules];  // height, boundary, width, centres
+// height, boundary, width, centres
+extern const EnumName<ref::LandmarkDistanceRule> kLandmarkRuleNames[kLandmarkRules];
 
 // One pillar (kLandmarks[k]) in one frame, from the truth.
 struct PillarTruth {

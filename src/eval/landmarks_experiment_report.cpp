@@ -178,15 +178,26 @@ std::string landmarks_experiment_markdown(const LandmarksExperiment& e) {
          ". Frames with no pillar in the image: " + cell(r.frames_without_pillars) + ", reporting a usable reading: " +
          cell(r.frames_without_pillars_reporting) + ". Unusable sightings: " + counts_text(r.unusable) +
          "; image tilt not ok in " + cell(r.tilt_not_ok) + " frames.\n\n" + goals.markdown() +
-         "\nThe reference's distance rules on the found sightings (|relative error|):\n\n" + rules.markdown();
+         "\nThe reference's distance rules on the found sightings (median and p90 of |relative error|, mean "
+         "relative error):\n\n" + rules.markdown();
 }
 
 std::string landmarks_experiment_csv(const LandmarksExperiment& e) {
-  std::vector<std::string> columns = {"from_mm", "to_mm", "pillars_in_view", "found", "right_identity", "bearing_error_median_deg",
-           "bearing_error_p95_deg", "distance_error_median_abs_percent", "distance_error_mean_percent",
-           "within_10_percent", "rules_compared"};
+  std::vector<std::string> columns = {"from_mm",
+                                      "to_mm",
+                                      "pillars_in_view",
+                                      "found",
+                                      "right_identity",
+                                      "bearing_error_median_deg",
+                                      "bearing_error_p95_deg",
+                                      "distance_error_median_abs_percent",
+                                      "distance_error_mean_percent",
+                                      "within_10_percent",
+                                      "rules_compared"};
   for (const auto& r : kLandmarkRuleNames) {
-    for (const char* what : {"_median_percent", "_p90_percent", "_mean_percent"}) columns.push_back(r.name + std::string(what));
+    for (const char* what : {"_median_percent", "_p90_percent", "_mean_percent"}) {
+      columns.push_back(r.name + std::string(what));
+    }
   }
   Table t(columns);
   for (int b = 0; b < kLandmarkBands; ++b) {
