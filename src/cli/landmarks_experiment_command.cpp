@@ -20,7 +20,8 @@ constexpr const char* kFooter =
     "the reading names it; within 10%: |distance - truth| <= 0.1 truth. Not in view:\n"
     "a usable reading matched to no pillar in view; false: naming a pillar not in\n"
     "the image or more than 10 deg off it. The found sightings are measured again\n"
-    "by the reference's three distance rules (height, boundary, width). Bands by\n"
+    "by the reference's four distance rules (height, boundary, width, centres),\n"
+    "with each rule's mean signed error. Bands by\n"
     "the true distance: 0-400, 400-800, 800-1200, 1200-1800, 1800-2500, 2500+ mm.\n"
     "The goals (issue), at 400-1800 mm: right identity >= 99% of the found,\n"
     "bearing error median <= 1 deg and p95 <= 3 deg, within 10% in >= 90% of the\n"
@@ -33,7 +34,7 @@ void add_landmarks_experiment_command(CLI::App* app, int* exit_status) {
   auto o = std::make_shared<eval::LandmarksExperimentOptions>();
   app->description(wrap(
       "turf landmarks-experiment: the landmark step's accuracy on a rendered corpus: which pillar, its bearing and "
-      "its distance against the truth, by distance band, over every frame; and the reference's three distance "
+      "its distance against the truth, by distance band, over every frame; and the reference's four distance "
       "rules on the same sightings (docs/accuracy.md, \"Landmarks\")."));
   app->add_option("--corpus", o->corpus, "a corpus from `turf corpus` (DIR/index.json)")->type_name("DIR")->required();
   add_corpus_experiment(app, exit_status, o,

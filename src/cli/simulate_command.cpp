@@ -9,6 +9,7 @@
 #include "eval/field_picture.hpp"
 #include "eval/parallel.hpp"
 #include "eval/return_experiment.hpp"
+#include "host/camera_state.hpp"
 #include "host/files.hpp"
 
 namespace turf {
@@ -87,7 +88,7 @@ int return_task(const SimulateOptions& o) {
   e.options.filter.line_reset = o.line_reset;
   // Within the options' ranges (1 .. 90 deg, (0, 1]), so the q16 values fit and pass check_filter_params.
   if (o.landmark_bearing_sd_deg > 0) {
-    e.options.filter.landmark_bearing_sd_deg_q16 = static_cast<std::int32_t>(o.landmark_bearing_sd_deg * 65536 + 0.5);
+    (void)host::degrees_to_q16(o.landmark_bearing_sd_deg, &e.options.filter.landmark_bearing_sd_deg_q16);
   }
   if (o.landmark_distance_sd > 0) {
     e.options.filter.landmark_distance_sd = static_cast<uq16>(o.landmark_distance_sd * 65536 + 0.5);
