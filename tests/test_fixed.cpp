@@ -105,7 +105,8 @@ TEST(Status, EveryCodeHasADistinctName) {
                         Status::degenerate_segment,
                         Status::clipped_by_border,
                         Status::too_few_pixels,
-                        Status::bands_disagree};
+                        Status::bands_disagree,
+                        Status::too_short};
   for (Status a : all) {
     ASSERT_NE(status_name(a), nullptr);
     for (Status b : all) {

@@ -155,7 +155,11 @@ LineDigests digest_line_frames() {
       }
       lines.add(o.zeta.bam);
       lines.add(static_cast<std::uint32_t>(o.status));
+      lines.add(static_cast<std::uint32_t>(s.band[0] | s.band[1] << 8 | s.band[2] << 16));
     }
+    lines.add(static_cast<std::uint32_t>(r.painted.paired));
+    lines.add(r.painted.lambda);
+    lines.add(r.painted.zeta.bam);
   });
   return read ? LineDigests{frames.h, lines.h} : LineDigests{0, 0};
 }
@@ -325,11 +329,11 @@ const Golden kGolden[] = {
     {"exp_neg_q30", digest_exp, 0x343645cc10681431ull},
     {"div_round", digest_division, 0x69a06fc93ebdeb13ull},
     {"kHoughTrig", digest_tables, 0x67ccafcc9e2d799aull},
-    {"extract_lines", digest_lines, 0x1930ed3e9b295de4ull},
+    {"extract_lines", digest_lines, 0x666f7d38d25fe80full},
     {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
     {"extract_landmarks", digest_landmarks, 0x5782dea0b919ec47ull},
     {"srl", digest_srl, 0x0a1f94a43f594f09ull},
-    {"process_frame", digest_process_frame, 0xd1767b49945e5bf7ull},
+    {"process_frame", digest_process_frame, 0x0c8b98edeeb91c9full},
 };
 
 // The corpus frames the extract_lines digest is over.

@@ -25,7 +25,7 @@ using testing::CorpusFile;
 ref::SegmentD to_reference(const LineSegment& s) {
   return ref::SegmentD{s.polarity, s.m, s.rho, s.votes, s.reliability, s.first, s.last,
                        s.x0 / 256.0, s.y0 / 256.0, s.x1 / 256.0, s.y1 / 256.0, s.bright, s.kind,
-                       {s.field_pixels[0], s.field_pixels[1]}};
+                       {s.field_pixels[0], s.field_pixels[1]}, {s.band[0], s.band[1], s.band[2]}};
 }
 
 double wrap_deg(double d) {
@@ -35,7 +35,8 @@ double wrap_deg(double d) {
 }
 
 struct Tally {
-  long frames = 0, points = 0, cells = 0, segments = 0, observations = 0, clipped = 0, side_mismatch = 0;
+  long frames = 0, points = 0, cells = 0, segments = 0, observations = 0, clipped = 0, side_mismatch = 0, pairs = 0;
+  long kinds[3] = {0, 0, 0};  // usable segments by kind: wall, line, unknown
   double worst_lambda = 0, worst_zeta = 0;
   std::string worst_lambda_at, worst_zeta_at;
 };
@@ -85,12 +86,24 @@ struct Cameras {
   ref::Transform ref_transform{};
 };
 
-// A segment's observation: the same status and clipping, lambda and zeta
-// into the tally's worst.
+// The core's observation in the reference's units, exactly.
+ref::ObservationD to_reference(const LineObservation& o) {
+  ref::ObservationD r{o.status, {o.clipped[0], o.clipped[1]}, {}, {}, o.lambda / 16.0,
+                      angle_to_deg_q16(o.zeta) / 65536.0, o.field_toward_robot};
+  for (int i = 0; i < 4; ++i) r.end_px[i] = o.end_px[i] / 256.0;
+  for (int i = 0; i < 2; ++i) {
+    r.end_mm[2 * i] = o.end[i].x / 16.0;
+    r.end_mm[2 * i + 1] = o.end[i].y / 16.0;
+  }
+  return r;
+}
+
+// A segment's observation (into *o): the same status and clipping, lambda
+// and zeta into the tally's worst.
 void compare_observation(const CorpusFile& f, const LineSegment& seg, const Cameras& c, const LineParams& params, int p,
-                         Tally* tally) {
+                         Tally* tally, LineObservation* out) {
   const std::string& at = f.name;
-  LineObservation o{};
+  LineObservation& o = *out;
   const Status so = observe_segment(seg, c.transform, c.model, params, &o);
   const ref::ObservationD ro =
       ref::observe(to_reference(seg), c.ref_transform, kErs1100Camera, f.kind, params, ref::Flavour::reference);
@@ -114,7 +127,8 @@ void compare_observation(const CorpusFile& f, const LineSegment& seg, const Came
 
 // Segments, kind and observation, each from the core's previous stage.
 void compare_segments(const CorpusFile& f, const FieldMask& field, const LineParams& params, const EdgePoints& points,
-                      const std::vector<ref::EdgePointD>& same_points, const HoughPeak* peaks, Tally* tally) {
+                      const std::vector<ref::EdgePointD>& same_points, const HoughPeak* peaks, Tally* tally,
+                      LineResult* lines) {
   const std::string& at = f.name;
   Cameras c;
   const HeadAngles head = host::head_angles(f.reading);
@@ -132,16 +146,45 @@ void compare_segments(const CorpusFile& f, const FieldMask& field, const LinePar
     ASSERT_TRUE(seg.reliability == ref_seg.reliability && seg.first == ref_seg.first && seg.last == ref_seg.last &&
                 seg.bright == ref_seg.bright && seg.x0 == ref_seg.x0 * 256 && seg.y1 == ref_seg.y1 * 256)
         << at << " segment " << p;
-    ASSERT_EQ(classify_segment(field, params, &seg), Status::ok);
-    ref::SegmentD ref_kind = to_reference(seg);
-    ref::classify(f.frame, params, ref::Flavour::reference, &ref_kind);
-    ASSERT_TRUE(seg.kind == ref_kind.kind && seg.field_pixels[0] == ref_kind.field_pixels[0] &&
-                seg.field_pixels[1] == ref_kind.field_pixels[1])
-        << at << " kind " << p << ": core " << seg.field_pixels[0] << "/" << seg.field_pixels[1] << " reference "
-        << ref_kind.field_pixels[0] << "/" << ref_kind.field_pixels[1];
     ++tally->segments;
-    ASSERT_NO_FATAL_FAILURE(compare_observation(f, seg, c, params, p, tally));
+    LineObservation& o = lines->observations[lines->count];
+    ASSERT_NO_FATAL_FAILURE(compare_observation(f, seg, c, params, p, tally, &o));
+    ref::SegmentD ref_kind = to_reference(seg);
+    if (params.kind_rule == KindRule::thesis) {
+      ASSERT_EQ(classify_segment(field, params, &seg), Status::ok);
+      ref::classify(f.frame, params, ref::Flavour::reference, &ref_kind);
+    } else {
+      ASSERT_EQ(classify_band(field, c.transform, c.model, o, &seg), Status::ok);
+      ref::classify_band(f.frame, c.ref_transform, kErs1100Camera, f.kind, to_reference(o), &ref_kind);
+    }
+    ASSERT_TRUE(seg.kind == ref_kind.kind && seg.field_pixels[0] == ref_kind.field_pixels[0] &&
+                seg.field_pixels[1] == ref_kind.field_pixels[1] && seg.band[0] == ref_kind.band[0] &&
+                seg.band[1] == ref_kind.band[1] && seg.band[2] == ref_kind.band[2])
+        << at << " kind " << p << ": core " << seg.field_pixels[0] << "/" << seg.field_pixels[1] << " band "
+        << int(seg.band[0]) << "/" << int(seg.band[1]) << "/" << int(seg.band[2]) << ", reference "
+        << ref_kind.field_pixels[0] << "/" << ref_kind.field_pixels[1] << " band " << ref_kind.band[0] << "/"
+        << ref_kind.band[1] << "/" << ref_kind.band[2];
+    tally->kinds[static_cast<int>(seg.kind)] += o.status == Status::ok;
+    lines->segments[lines->count++] = seg;
   }
+}
+
+// The painted pair of a frame's segments, from the same segments and observations.
+void compare_pair(const std::string& at, const LineResult& lines, Tally* tally) {
+  PaintedLine painted{};
+  ASSERT_EQ(pair_edges(lines, &painted), Status::ok);
+  std::vector<ref::SegmentD> segments;
+  std::vector<ref::ObservationD> observations;
+  for (int k = 0; k < lines.count; ++k) {
+    segments.push_back(to_reference(lines.segments[k]));
+    observations.push_back(to_reference(lines.observations[k]));
+  }
+  const ref::PaintedLineD r = ref::pair_edges(segments, observations);
+  ASSERT_EQ(painted.paired, r.paired) << at;
+  if (!painted.paired) return;
+  ++tally->pairs;
+  EXPECT_LE(std::fabs(painted.lambda / 16.0 - r.lambda_mm), 0.1) << at;
+  EXPECT_LE(std::fabs(wrap_deg(angle_to_deg_q16(painted.zeta) / 65536.0 - r.zeta_deg)), 0.001) << at;
 }
 
 // One frame through every stage of both, with `params`.
@@ -153,7 +196,9 @@ void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace
   HoughPeak peaks[kPolarities];
   const std::vector<ref::EdgePointD> same_points = ref::from_core(*points);
   ASSERT_NO_FATAL_FAILURE(compare_hough(f.name, *points, same_points, hough, peaks, tally));
-  ASSERT_NO_FATAL_FAILURE(compare_segments(f, field, params, *points, same_points, peaks, tally));
+  LineResult lines{};
+  ASSERT_NO_FATAL_FAILURE(compare_segments(f, field, params, *points, same_points, peaks, tally, &lines));
+  ASSERT_NO_FATAL_FAILURE(compare_pair(f.name, lines, tally));
   ++tally->frames;
 }
 
@@ -171,10 +216,11 @@ void run_corpus(const LineParams& params, const char* label) {
     if (::testing::Test::HasFatalFailure()) return;
   }
   std::printf("  %s: %ld frames, %ld edge points, %ld cells, %ld segments equal; %ld observations (%ld clipped):\n"
-              "    worst |lambda| %.4f mm (%s), worst |zeta| %.5f deg (%s); field side differs in %ld\n",
+              "    worst |lambda| %.4f mm (%s), worst |zeta| %.5f deg (%s); field side differs in %ld\n"
+              "    usable kinds equal: %ld wall, %ld line, %ld unknown; %ld painted pairs equal\n",
               label, tally.frames, tally.points, tally.cells, tally.segments, tally.observations, tally.clipped,
               tally.worst_lambda, tally.worst_lambda_at.c_str(), tally.worst_zeta, tally.worst_zeta_at.c_str(),
-              tally.side_mismatch);
+              tally.side_mismatch, tally.kinds[0], tally.kinds[1], tally.kinds[2], tally.pairs);
   EXPECT_LE(tally.worst_lambda, 0.5);
   EXPECT_LE(tally.worst_zeta, 0.05);
   EXPECT_EQ(tally.side_mismatch, 0);

@@ -71,8 +71,8 @@ TEST(LocalizationTables, LineNoiseIsEq4312And4313) {
     worst_inv_l = std::max(worst_inv_l, std::fabs(e.inv_lambda_q30 - inv_l) - 1e-9 * inv_l);
     worst_inv_z = std::max(worst_inv_z, std::fabs(e.inv_zeta_q30 - inv_z) - 1e-9 * inv_z);
     worst_peak = std::max(worst_peak, std::fabs(e.peak - peak) - 1e-7 * peak);
-    worst_sl = std::max(worst_sl, std::fabs(e.sigma_lambda_q4 - 16 * s.lambda));
-    worst_sz = std::max(worst_sz, std::fabs(e.sigma_zeta_bam - s.zeta * kTwo32 / 360.0));
+    worst_sl = std::max(worst_sl, std::fabs(line_sigma_lambda_q4(k) - 16 * s.lambda));
+    worst_sz = std::max(worst_sz, std::fabs(line_sigma_zeta_bam(k) - s.zeta * kTwo32 / 360.0));
   }
   std::printf("  kLineNoise: worst units off (beyond the constants' relative error): 1/sigma_lambda %.3f, "
               "1/sigma_zeta %.3f, peak %.3f, sigma_lambda %.3f, sigma_zeta %.3f\n",

@@ -41,6 +41,7 @@ TEST(Names, EveryEnumRoundTrips) {
   expect_round_trip(kFeatureKindNames);
   expect_round_trip(kPolarityRuleNames);
   expect_round_trip(kEdgePixelRuleNames);
+  expect_round_trip(kKindRuleNames);
   expect_round_trip(kPolarityNames);
   expect_round_trip(kLineKindNames);
   expect_round_trip(kTeamNames);

@@ -212,12 +212,61 @@ LineResult two_observations(mm_q4 first, mm_q4 second, Status second_status) {
   return r;
 }
 
+TEST(ProcessFrame, APaintedLineIsReadAtItsCentre) {
+  LineResult r = two_observations(700 * kMmOne, 400 * kMmOne, Status::ok);
+  LineReading reading{};
+  ASSERT_EQ(segment_reading(r, 0, &reading), Status::ok);  // a wall: as observed
+  EXPECT_EQ(reading.lambda, 700 * kMmOne);
+  r.observations[1].field_toward_robot = false;  // a far edge: the centre is nearer
+  ASSERT_EQ(segment_reading(r, 1, &reading), Status::ok);
+  EXPECT_EQ(reading.lambda, 400 * kMmOne - kMmOne * 25 / 2);
+  EXPECT_EQ(reading.zeta.bam, angle_from_deg(-30).bam);
+  r.observations[1].lambda = 5 * kMmOne;  // the robot stands on the band: the centre is behind the foot
+  ASSERT_EQ(segment_reading(r, 1, &reading), Status::ok);
+  EXPECT_EQ(reading.lambda, kMmOne * 15 / 2);
+  EXPECT_EQ(reading.zeta.bam, (angle_from_deg(-30) + Angle{1u << 31}).bam);
+
+  // Both edges of one painted line: one reading, at the mean.
+  r.segments[0].kind = LineKind::line;
+  r.observations[0] = LineObservation{Status::ok, {false, false}, {0, 0, 0, 0}, {}, 400 * kMmOne, angle_from_deg(-31),
+                                      true};
+  r.observations[1].lambda = 426 * kMmOne;
+  ASSERT_EQ(pair_edges(r, &r.painted), Status::ok);
+  ASSERT_TRUE(r.painted.paired);
+  EXPECT_EQ(r.painted.lambda, 413 * kMmOne);
+  EXPECT_NEAR(angle_to_deg_q16(r.painted.zeta) / 65536.0, -30.5, 1e-6);
+  ASSERT_EQ(segment_reading(r, 0, &reading), Status::ok);
+  EXPECT_EQ(reading.lambda, 413 * kMmOne);
+  EXPECT_EQ(segment_reading(r, 1, &reading), Status::no_segment);  // the pair speaks once
+  StepReadings all{};
+  ASSERT_EQ(line_readings(r, LineChoice::all, &all), Status::ok);
+  EXPECT_EQ(all.line_count, 1);
+
+  // Not a pair: the far edge nearer than the near one, too far apart, not parallel, or a wall.
+  const auto paired = [&](mm_q4 far_lambda, int far_zeta_deg, LineKind kind) {
+    LineResult q = r;
+    q.observations[1].lambda = far_lambda;
+    q.observations[1].zeta = angle_from_deg(far_zeta_deg);
+    q.segments[1].kind = kind;
+    PaintedLine p{};
+    return pair_edges(q, &p) == Status::ok && p.paired;
+  };
+  EXPECT_TRUE(paired(500 * kMmOne, -40, LineKind::line));  // 100 mm and 9 deg: still one line
+  EXPECT_FALSE(paired(399 * kMmOne, -30, LineKind::line));
+  EXPECT_FALSE(paired(501 * kMmOne, -30, LineKind::line));
+  EXPECT_FALSE(paired(426 * kMmOne, -42, LineKind::line));
+  EXPECT_FALSE(paired(426 * kMmOne, -30, LineKind::unknown));
+  EXPECT_EQ(segment_reading(r, 2, &reading), Status::invalid_argument);
+  EXPECT_EQ(segment_reading(r, 0, nullptr), Status::invalid_argument);
+  EXPECT_EQ(pair_edges(r, nullptr), Status::invalid_argument);
+}
+
 TEST(ProcessFrame, LineReadingsTakeTheNearestOrAllUsableOnes) {
   StepReadings r{};
   r.landmark_count = 2;
   ASSERT_EQ(line_readings(two_observations(700 * kMmOne, 400 * kMmOne, Status::ok), LineChoice::nearest, &r), Status::ok);
   ASSERT_EQ(r.line_count, 1);
-  EXPECT_EQ(r.lines[0].lambda, 400 * kMmOne);
+  EXPECT_EQ(r.lines[0].lambda, 400 * kMmOne + kMmOne * 25 / 2);  // a painted line's near edge: its centre
   EXPECT_EQ(r.lines[0].kind, LineKind::line);
   EXPECT_EQ(r.landmark_count, 2);  // left alone
   ASSERT_EQ(line_readings(two_observations(700 * kMmOne, 700 * kMmOne, Status::ok), LineChoice::nearest, &r), Status::ok);

@@ -47,6 +47,18 @@ enum class EdgePixelRule : std::uint8_t {
   mixed,     // the boundary pixel or its neighbour across the edge, whichever is the mixed one
 };
 
+// How a segment's kind is decided.
+enum class KindRule : std::uint8_t {
+  // The thesis (sec. 2.3.5): the dark-green pixels on each side of the
+  // segment's whole line (wall_field_pixels, line_field_pixels). Fails at
+  // range: a line near the top of the image has little carpet beyond it.
+  thesis,
+  // The band of non-carpet pixels beyond the edge, measured on the field
+  // (classify_band): a painted line's is 25 mm wide with carpet beyond, a
+  // wall's rises to the image border without carpet; unsure is unknown.
+  band,
+};
+
 struct LineParams {
   // Y levels: the luminance step across the edge pixel (its bright-side
   // neighbour minus its dark-side neighbour) needed for an edge point, >= 1.
@@ -65,17 +77,22 @@ struct LineParams {
   // Observation: ground points farther than this from the robot are not
   // used (the segment is clipped to the part within it); (0, 8000] mm.
   mm_q4 max_range;
+  KindRule kind_rule;
+  // A segment shorter than this on the field (after clipping) is not
+  // usable (too_short); [0, 1000] mm.
+  mm_q4 min_length;
 };
 
 // The documented defaults (docs/lines.md, "Parameters").
 constexpr LineParams kDefaultLineParams{
-    40, PolarityRule::gradient, EdgePixelRule::mixed, 16, 2, 30, 1000, 4000 * kMmOne,
+    40, PolarityRule::gradient, EdgePixelRule::mixed, 16, 2, 30, 1000, 4000 * kMmOne, KindRule::band, 50 * kMmOne,
 };
 
 // The thesis's variant of every rule the project changed: left/right polarity,
-// eq. 2.3.2 on the boundary pixel itself.
+// eq. 2.3.2 on the boundary pixel itself, the kind by the field pixels, no
+// minimum length.
 constexpr LineParams kThesisLineParams{
-    40, PolarityRule::thesis, EdgePixelRule::boundary, 16, 2, 30, 1000, 4000 * kMmOne,
+    40, PolarityRule::thesis, EdgePixelRule::boundary, 16, 2, 30, 1000, 4000 * kMmOne, KindRule::thesis, 0,
 };
 
 // ok, or invalid_argument when a field is outside the range its comment
@@ -219,8 +236,9 @@ struct LineSegment {
   subpx_q8 x0, y0, x1, y1;   // their positions: the segment's endpoints
   // The brighter (not field) side: +1 toward +(cos theta, sin theta), -1 against.
   std::int8_t bright;
-  LineKind kind;                   // set by classify_segment
-  std::int32_t field_pixels[2];    // dark-green pixels on the -normal and +normal sides
+  LineKind kind;                   // set by classify_segment or classify_band
+  std::int32_t field_pixels[2];    // classify_segment: dark-green pixels on the -normal and +normal sides
+  std::uint8_t band[3];            // classify_band: samples that found a narrow band, an open one, another
 };
 
 // Thesis sec. 2.3.4: the points of that polarity near the peak's line, the
@@ -260,14 +278,38 @@ struct LineObservation {
 // Statuses (also in out->status, with *out filled as far as it goes):
 // ok; behind_camera (no part of the segment meets the field in front of the
 // lens), out_of_range (no part within max_range), degenerate_segment (both
-// endpoints meet the field at the same point), camera_below_ground,
+// endpoints meet the field at the same point), too_short (the usable part is
+// shorter than min_length on the field), camera_below_ground,
 // invalid_argument (null pointer, bad parameters, endpoints outside the image).
 Status observe_segment(const LineSegment& segment, const CameraTransform& transform, const CameraModel& camera,
                        const LineParams& params, LineObservation* out) noexcept;
 
+// KindRule::band (docs/lines.md, "Kind from the band"), after
+// observe_segment: at kBandSamples points of the usable part, the run of
+// non-carpet pixels from the edge toward its bright side (along the image
+// axis nearer the edge's normal), measured on the field against the edge's
+// ground line. narrow: carpet again within 2 x 25 mm; open: no carpet up to
+// the border and wider than 4 x 25 mm (or off the field). line: two narrow
+// and no open; wall: two open, no narrow, and the carpet on the robot's side
+// (a far edge has carpet beyond it); else unknown. An unusable observation
+// leaves the kind unknown. Sets segment->kind and segment->band.
+// Statuses: invalid_argument (null pointer, bad segment).
+constexpr int kBandSamples = 5, kBandLine = 2, kBandWall = 3;
+Status classify_band(const FieldMask& field, const CameraTransform& transform, const CameraModel& camera,
+                     const LineObservation& observation, LineSegment* segment) noexcept;
+
 // ------------------------------------------------------------------ all of it
 
 constexpr int kMaxLineSegments = kPolarities;
+
+// A painted line both of whose edges are usable segments of kind line, seen
+// as one line through its centre (docs/lines.md, "One reading a painted
+// line"): lambda the mean of the edges', zeta the mean of theirs.
+struct PaintedLine {
+  bool paired;  // false: no such pair (lambda and zeta 0)
+  mm_q4 lambda;
+  Angle zeta;
+};
 
 struct LineResult {
   std::int32_t edge_points, edge_points_dropped;
@@ -275,7 +317,18 @@ struct LineResult {
   std::int32_t count;  // segments found, at most one per polarity, in polarity order (left, right)
   LineSegment segments[kMaxLineSegments];
   LineObservation observations[kMaxLineSegments];
+  PaintedLine painted;
 };
+
+// The two edges of one painted line: both usable and of kind line, one with
+// the carpet on the robot's side (the near edge) and one with it beyond,
+// zeta within kPairZeta of each other and the far edge's lambda 0 to
+// kPairGap beyond the near edge's. Sets *out (paired false when they are
+// not). Statuses: invalid_argument (a null pointer, a count outside
+// 0 .. kMaxLineSegments).
+constexpr Angle kPairZeta{static_cast<std::uint32_t>((std::uint64_t{10} << 32) / 360)};  // 10 deg
+constexpr mm_q4 kPairGap = 100 * kMmOne;
+Status pair_edges(const LineResult& lines, PaintedLine* out) noexcept;
 
 struct LineWorkspace {
   FieldMask field;

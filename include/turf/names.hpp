@@ -52,6 +52,7 @@ extern const EnumName<CameraKind> kCameraKindNames[2];        // pinhole, thesis
 extern const EnumName<FeatureKind> kFeatureKindNames[2];      // wall, line
 extern const EnumName<PolarityRule> kPolarityRuleNames[2];    // thesis, gradient
 extern const EnumName<EdgePixelRule> kEdgePixelRuleNames[2];  // boundary, mixed
+extern const EnumName<KindRule> kKindRuleNames[2];            // thesis, band
 extern const EnumName<Polarity> kPolarityNames[2];            // left, right
 extern const EnumName<LineKind> kLineKindNames[3];            // wall, line, unknown
 extern const EnumName<Team> kTeamNames[2];                    // red, blue
@@ -64,6 +65,7 @@ const char* enum_name(CameraKind value) noexcept;
 const char* enum_name(FeatureKind value) noexcept;
 const char* enum_name(PolarityRule value) noexcept;
 const char* enum_name(EdgePixelRule value) noexcept;
+const char* enum_name(KindRule value) noexcept;
 const char* enum_name(Polarity value) noexcept;
 const char* enum_name(LineKind value) noexcept;
 const char* enum_name(Team value) noexcept;
@@ -77,6 +79,7 @@ Status enum_from_name(const char* name, CameraKind* out) noexcept;
 Status enum_from_name(const char* name, FeatureKind* out) noexcept;
 Status enum_from_name(const char* name, PolarityRule* out) noexcept;
 Status enum_from_name(const char* name, EdgePixelRule* out) noexcept;
+Status enum_from_name(const char* name, KindRule* out) noexcept;
 Status enum_from_name(const char* name, Polarity* out) noexcept;
 Status enum_from_name(const char* name, LineKind* out) noexcept;
 Status enum_from_name(const char* name, Team* out) noexcept;

@@ -34,11 +34,21 @@ enum class LineChoice : std::uint8_t {
   all,      // every usable one (at most kMaxLineSegments)
 };
 
-// A wall/line result as SRL readings: the observations whose status is ok,
-// as LineReading{segment kind, lambda, zeta}, by `choice` (ties: the first in
-// polarity order). Sets out->line_count and out->lines, leaves the landmarks.
-// Statuses: invalid_argument (a null pointer, a choice with no name, a
-// result whose count is outside 0 .. kMaxLineSegments; *out untouched).
+// The SRL reading segment i of a wall/line result gives (docs/lines.md, "One
+// reading a painted line"): none when its observation is unusable or it is
+// the second edge of the result's painted pair; the pair's centre line for
+// the first; else LineReading{kind, lambda, zeta}, with a painted line's edge
+// moved to the line's centre (kFieldLines' rho): 12.5 mm beyond a near edge
+// (field_toward_robot), 12.5 mm nearer for a far edge. Statuses: ok,
+// no_segment (no reading; *out untouched), invalid_argument (a null
+// pointer, i outside 0 .. count - 1, a count outside 0 .. kMaxLineSegments).
+Status segment_reading(const LineResult& lines, std::int32_t i, LineReading* out) noexcept;
+
+// A wall/line result as SRL readings: segment_reading of every segment, by
+// `choice` (ties: the first in polarity order). Sets out->line_count and
+// out->lines, leaves the landmarks. Statuses: invalid_argument (a null
+// pointer, a choice with no name, a result whose count is outside 0 ..
+// kMaxLineSegments; *out untouched).
 Status line_readings(const LineResult& lines, LineChoice choice, StepReadings* out) noexcept;
 
 struct FrameSettings {

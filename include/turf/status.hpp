@@ -36,6 +36,8 @@ enum class Status : std::uint8_t {
   clipped_by_border,  // a landmark's band touches the image border: its extent is unknown
   too_few_pixels,     // a landmark's band has too few pixels to be measured
   bands_disagree,     // a landmark's two bands differ in width: one is occluded or cluttered
+  // walls and lines again
+  too_short,  // a segment shorter on the field than LineParams::min_length (lines.hpp)
 };
 
 // Stable lower-case name of a status ("ok", "division_by_zero", ...).

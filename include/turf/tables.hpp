@@ -71,9 +71,13 @@ struct LineNoiseEntry {
   std::uint32_t inv_lambda_q30;  // 1 / (sqrt 2 sigma_lambda), per 1/16 mm, q30
   std::uint32_t inv_zeta_q30;    // 1 / (sqrt 2 sigma_zeta), per 2^-20 turn, q30
   std::uint32_t peak;            // 1 / (2 pi sigma_lambda sigma_zeta) in 1/(mm deg), times 2^31
-  std::int32_t sigma_lambda_q4;  // sigma_lambda, mm_q4
-  std::uint32_t sigma_zeta_bam;  // sigma_zeta, binary angle units
 };
+// The sigmas themselves at the same steps, exactly as the table's columns
+// were (the reset's draws need them; computed, not stored: 2 KB of code room):
+// round(16 sigma_lambda) in mm_q4 and round(sigma_zeta 2^32 / 360) in
+// binary angle units at lambda = 16 k mm, 0 <= k <= kLineNoiseSteps.
+std::int32_t line_sigma_lambda_q4(std::int32_t k) noexcept;
+std::uint32_t line_sigma_zeta_bam(std::int32_t k) noexcept;
 struct LineNoiseTable {
   LineNoiseEntry e[kLineNoiseSteps + 1];
 };

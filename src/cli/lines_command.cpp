@@ -28,16 +28,21 @@ void add_lines_command(CLI::App* app, int* exit_status) {
              "polarity by the 2-D gradient (default), or the thesis's left/right rule (docs/lines.md)");
   add_choice(app, "--edge-pixel", &o->params.edge_pixel, kEdgePixelRuleNames,
              "eq. 2.3.2 on the mixed pixel (default), or on the boundary pixel (the thesis)");
+  add_choice(app, "--kind-rule", &o->params.kind_rule, kKindRuleNames,
+             "wall / line / unknown from the band beyond the edge (default), or the thesis's field-pixel counts "
+             "(docs/lines.md)");
   add_reference_flag(app, &o->step);
   app->add_flag("--points", o->points, "add the sub-pixel edge points");
   add_png_option(app, &o->step,
                  "the frame 4x with the points and segments (lines red, walls blue, unknown yellow; points: left "
                  "cyan, right magenta)");
   app->footer(
-      "Prints {\"status\":\"ok\",\"edge_points\":N,\"edge_points_dropped\":N,\"segments\":[{\"polarity\",\n"
-      "\"theta_deg\",\"rho_px\",\"votes\",\"reliability\",\"kind\",\"end_px\":[x0,y0,x1,y1],\n"
-      "\"end_mm\":[x0,y0,x1,y1]|null,\"clipped\":[b,b],\"lambda_mm\",\"zeta_deg\",\"field_toward_robot\",\n"
-      "\"usable\",\"why_unusable\"}]} (pixels in Sigma_image, mm in Sigma_robot: x right, y forward),\n"
+      "Prints {\"status\":\"ok\",\"kind_rule\",\"edge_points\":N,\"edge_points_dropped\":N,\"segments\":[{\n"
+      "\"polarity\",\"theta_deg\",\"rho_px\",\"votes\",\"reliability\",\"kind\",\"field_pixels\":[n,n],\n"
+      "\"band\":[narrow,open,other],\"end_px\":[x0,y0,x1,y1],\"end_mm\":[x0,y0,x1,y1]|null,\"clipped\":[b,b],\n"
+      "\"lambda_mm\",\"zeta_deg\",\"field_toward_robot\",\"usable\",\"why_unusable\"}],\n"
+      "\"painted\":{\"lambda_mm\",\"zeta_deg\"}|null} (pixels in Sigma_image, mm in Sigma_robot: x right,\n"
+      "y forward; painted: both edges of one painted line, at its centre),\n"
       "or {\"status\":\"<name>\",\"error\":\"...\"} with exit status 1 (2 for bad usage).");
   app->callback([o, exit_status] {
     const LineParams params = o->params;

@@ -27,6 +27,7 @@ const char* status_name(Status status) noexcept {
     case Status::clipped_by_border: return "clipped_by_border";
     case Status::too_few_pixels: return "too_few_pixels";
     case Status::bands_disagree: return "bands_disagree";
+    case Status::too_short: return "too_short";
   }
   return "unknown_status";
 }

@@ -155,8 +155,6 @@ constexpr LineNoiseTable make_line_noise() {
     // 2^31 / (2 pi (sl / 10^4) (sz / 10^7)), 2 pi ~ 710 / 113 (8.5e-8 relative), in two roundings.
     const std::int64_t a = div_round_u((std::int64_t{1} << 31) * 10000 * 113, 710 * sl);
     e.peak = static_cast<std::uint32_t>(div_round_u(a * 10000000, sz));
-    e.sigma_lambda_q4 = static_cast<std::int32_t>(div_round_u(sl * 16, 10000));
-    e.sigma_zeta_bam = static_cast<std::uint32_t>(div_round_u(sz << 32, 3600000000));
   }
   return t;
 }
@@ -177,9 +175,7 @@ constexpr bool line_noise_steps_small(const LineNoiseTable& t) {
   for (int k = 0; k < kLineNoiseSteps; ++k) {
     const LineNoiseEntry &a = t.e[k], &b = t.e[k + 1];
     if (step_of(a.inv_lambda_q30, b.inv_lambda_q30) >= (1u << 23) || step_of(a.inv_zeta_q30, b.inv_zeta_q30) >= (1u << 23) ||
-        step_of(a.peak, b.peak) >= (1u << 23) ||
-        step_of(static_cast<std::uint32_t>(a.sigma_lambda_q4), static_cast<std::uint32_t>(b.sigma_lambda_q4)) >= (1u << 23) ||
-        step_of(a.sigma_zeta_bam, b.sigma_zeta_bam) >= (1u << 23)) {
+        step_of(a.peak, b.peak) >= (1u << 23)) {
       return false;
     }
   }

@@ -23,8 +23,13 @@ void reference_lines(const FrameWithCamera& in, const LineParams& params, LinesR
     out->segments.push_back(SegmentReport{g.polarity, g.m, g.rho, g.votes, g.reliability, g.kind,
                                           {g.x0, g.y0, g.x1, g.y1}, o.status, {o.clipped[0], o.clipped[1]},
                                           {o.end_mm[0], o.end_mm[1], o.end_mm[2], o.end_mm[3]}, o.lambda_mm,
-                                          o.zeta_deg, o.field_toward_robot});
+                                          o.zeta_deg, o.field_toward_robot, {g.field_pixels[0], g.field_pixels[1]},
+                                          {g.band[0], g.band[1], g.band[2]}});
   }
+  out->kind_rule = params.kind_rule;
+  out->paired = r.painted.paired;
+  out->painted_lambda_mm = r.painted.lambda_mm;
+  out->painted_zeta_deg = r.painted.zeta_deg;
 }
 
 bool core_lines(const FrameWithCamera& in, const LineParams& params, LinesReport* out, Failure* f) {
@@ -45,8 +50,13 @@ bool core_lines(const FrameWithCamera& in, const LineParams& params, LinesReport
         g.polarity, g.m, g.rho, g.votes, g.reliability, g.kind,
         {g.x0 / 256.0, g.y0 / 256.0, g.x1 / 256.0, g.y1 / 256.0}, o.status, {o.clipped[0], o.clipped[1]},
         {o.end[0].x / 16.0, o.end[0].y / 16.0, o.end[1].x / 16.0, o.end[1].y / 16.0}, o.lambda / 16.0,
-        angle_to_deg_q16(o.zeta) / 65536.0, o.field_toward_robot});
+        angle_to_deg_q16(o.zeta) / 65536.0, o.field_toward_robot, {g.field_pixels[0], g.field_pixels[1]},
+        {g.band[0], g.band[1], g.band[2]}});
   }
+  out->kind_rule = params.kind_rule;
+  out->paired = r.painted.paired;
+  out->painted_lambda_mm = r.painted.lambda / 16.0;
+  out->painted_zeta_deg = angle_to_deg_q16(r.painted.zeta) / 65536.0;
   return true;
 }
 
@@ -59,6 +69,8 @@ Json segment_json(const SegmentReport& s) {
               {"votes", s.votes},
               {"reliability", s.reliability},
               {"kind", enum_name(s.kind)},
+              {"field_pixels", s.field_pixels},
+              {"band", s.band},
               {"end_px", s.end_px},
               {"end_mm", grounded ? Json(s.end_mm) : Json()},
               {"clipped", s.clipped},
@@ -209,9 +221,12 @@ Json lines_json(const LinesReport& r, bool with_points) {
   Json segments = Json::array();
   for (const SegmentReport& s : r.segments) segments.push_back(segment_json(s));
   Json out = {{"status", "ok"},
+              {"kind_rule", enum_name(r.kind_rule)},
               {"edge_points", r.edge_points},
               {"edge_points_dropped", r.edge_points_dropped},
-              {"segments", std::move(segments)}};
+              {"segments", std::move(segments)},
+              {"painted", r.paired ? Json{{"lambda_mm", r.painted_lambda_mm}, {"zeta_deg", r.painted_zeta_deg}}
+                                   : Json()}};
   if (with_points) {
     Json points = Json::array();
     for (const EdgePointReport& p : r.points) {

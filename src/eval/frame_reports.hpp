@@ -33,18 +33,24 @@ struct SegmentReport {
   bool clipped[2];
   double end_mm[4], lambda_mm, zeta_deg;
   bool field_toward_robot;
+  int field_pixels[2];  // KindRule::thesis's counts
+  int band[3];          // KindRule::band's samples: narrow, open, other
 };
 
 struct LinesReport {
+  KindRule kind_rule = KindRule::band;
   int edge_points = 0, edge_points_dropped = 0;
   std::vector<EdgePointReport> points;
   std::vector<SegmentReport> segments;
+  bool paired = false;  // a painted line's two edges: one reading at its centre
+  double painted_lambda_mm = 0, painted_zeta_deg = 0;
 };
 
 // Failures: the wall/line step's status.
 bool report_lines(const FrameWithCamera& input, const LineParams& params, Implementation impl, LinesReport* out,
                   Failure* f);
-// docs/lines.md ("Command line"): {"status","edge_points","edge_points_dropped","segments"[,"points"]}.
+// docs/lines.md ("Command line"): {"status","kind_rule","edge_points","edge_points_dropped","segments",
+// "painted"[,"points"]}.
 Json lines_json(const LinesReport& r, bool with_points);
 
 struct RobotReport {

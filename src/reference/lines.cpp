@@ -131,7 +131,7 @@ Status segment(const std::vector<EdgePointD>& points, Polarity polarity, const H
   double c = 0, s = 0;
   trig(peak.m, flavour, &c, &s);
   const double near = params.near_distance_q4 / 16.0;
-  SegmentD seg{polarity, peak.m, peak.rho, peak.votes, 0, -1, -1, 0, 0, 0, 0, 1, LineKind::unknown, {0, 0}};
+  SegmentD seg{polarity, peak.m, peak.rho, peak.votes, 0, -1, -1, 0, 0, 0, 0, 1, LineKind::unknown, {0, 0}, {0, 0, 0}};
   double t_min = 0, t_max = 0;
   int bright = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
@@ -232,8 +232,8 @@ ObservationD observe(const SegmentD& seg, const Transform& transform, const Came
   // through the two ground points; lambda = |F| (4.3.9), zeta = atan2(-F_x, F_y) (4.3.10).
   const double x0 = o.end_mm[0], y0 = o.end_mm[1], dx = o.end_mm[2] - x0, dy = o.end_mm[3] - y0;
   const double len2 = dx * dx + dy * dy;
-  if (len2 == 0) {
-    o.status = Status::degenerate_segment;
+  if (len2 == 0 || std::sqrt(len2) < params.min_length / 16.0) {
+    o.status = len2 == 0 ? Status::degenerate_segment : Status::too_short;
     return o;
   }
   const double t = -(x0 * dx + y0 * dy) / len2;
@@ -270,10 +270,16 @@ LinesD extract_lines(const Frame& frame, const Transform& transform, const Camer
     if (segment(out.points, static_cast<Polarity>(p), out.hough.peaks[p], params, flavour, &seg) != Status::ok) {
       continue;
     }
-    classify(frame, params, flavour, &seg);
+    const ObservationD o = observe(seg, transform, camera, kind, params, flavour);
+    if (params.kind_rule == KindRule::thesis) {
+      classify(frame, params, flavour, &seg);
+    } else {
+      classify_band(frame, transform, camera, kind, o, &seg);
+    }
     out.segments.push_back(seg);
-    out.observations.push_back(observe(seg, transform, camera, kind, params, flavour));
+    out.observations.push_back(o);
   }
+  out.painted = pair_edges(out.segments, out.observations);
   return out;
 }
 

@@ -53,6 +53,7 @@ struct SegmentD {
   int bright;
   LineKind kind;
   int field_pixels[2];
+  int band[3];  // classify_band: narrow, open, other samples
 };
 // no_segment or ok, as the core.
 Status segment(const std::vector<EdgePointD>& points, Polarity polarity, const HoughPeak& peak,
@@ -71,12 +72,26 @@ struct ObservationD {
 ObservationD observe(const SegmentD& segment, const Transform& transform, const CameraConstants& camera,
                      CameraKind kind, const LineParams& params, Flavour flavour);
 
+// KindRule::band from the observation (the core's, exactly, or this
+// reference's): the samples and the walk on the core's grid, the band's width
+// on the field in double.
+void classify_band(const Frame& frame, const Transform& transform, const CameraConstants& camera, CameraKind kind,
+                   const ObservationD& observation, SegmentD* segment);
+
+// The painted pair (pair_edges): lambda in mm, zeta in deg.
+struct PaintedLineD {
+  bool paired;
+  double lambda_mm, zeta_deg;
+};
+PaintedLineD pair_edges(const std::vector<SegmentD>& segments, const std::vector<ObservationD>& observations);
+
 // The whole step, as extract_lines.
 struct LinesD {
   std::vector<EdgePointD> points;
   Hough hough;
   std::vector<SegmentD> segments;
   std::vector<ObservationD> observations;
+  PaintedLineD painted;
 };
 LinesD extract_lines(const Frame& frame, const Transform& transform, const CameraConstants& camera, CameraKind kind,
                      const LineParams& params, Flavour flavour);

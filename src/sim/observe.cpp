@@ -8,6 +8,7 @@
 #include "sim/walker.hpp"
 #include "turf/field.hpp"
 #include "turf/landmarks.hpp"
+#include "turf/process_frame.hpp"
 
 namespace turf {
 namespace sim {
@@ -155,12 +156,12 @@ bool Observer::look(const FieldPose& truth, const CameraState& reading, const st
       LineResult r{};
       extract_lines(core_->frame, transform, core_->model, kDefaultLineParams, &core_->lines, &r);
       for (int k = 0; k < r.count; ++k) {
+        LineReading line{};
+        if (segment_reading(r, k, &line) != Status::ok) continue;  // as process_frame reads it
         const LineObservation& o = r.observations[k];
-        if (o.status != Status::ok) continue;
         const double ends[4] = {o.end[0].x / 16.0, o.end[0].y / 16.0, o.end[1].x / 16.0, o.end[1].y / 16.0};
-        SeenLine s = seen_line(r.segments[k].kind, o.lambda / 16.0, angle_to_deg_q16(o.zeta) / 65536.0, -1, ends);
-        s.reading.lambda = o.lambda;  // exactly the core's
-        s.reading.zeta = o.zeta;
+        SeenLine s = seen_line(line.kind, line.lambda / 16.0, angle_to_deg_q16(line.zeta) / 65536.0, -1, ends);
+        s.reading = line;  // exactly the core's
         out->lines.push_back(s);
       }
       // One reading a step, the nearest (sec. 6.3; a painted line's two

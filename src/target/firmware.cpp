@@ -101,6 +101,7 @@ void digest_result(const FrameResult& r, Digest* d) {
     d->add(o.lambda);
     d->add(o.zeta.bam);
   }
+  d->add(static_cast<std::int32_t>(r.lines.painted.paired));
   d->add(r.robots.count);
   for (std::int32_t k = 0; k < r.robots.count; ++k) {
     const RobotObservation& o = r.robots.observations[k];

@@ -26,16 +26,18 @@ Status extract_lines(const Frame& frame, const CameraTransform& transform, const
     s = segment_from_peak(w.points, static_cast<Polarity>(p), peaks[p], params, &seg);
     if (s == Status::no_segment) continue;
     if (s != Status::ok) return s;
-    s = classify_segment(w.field, params, &seg);
-    if (s != Status::ok) return s;
-    s = observe_segment(seg, transform, camera, params, &out->observations[count]);
+    LineObservation& o = out->observations[count];
+    s = observe_segment(seg, transform, camera, params, &o);
     if (s == Status::invalid_argument) return s;  // anything else is the observation's own status
+    s = params.kind_rule == KindRule::thesis ? classify_segment(w.field, params, &seg)
+                                             : classify_band(w.field, transform, camera, o, &seg);
+    if (s != Status::ok) return s;
     ++count;
   }
   out->edge_points = w.points.count;
   out->edge_points_dropped = w.points.dropped;
   out->count = count;
-  return Status::ok;
+  return pair_edges(*out, &out->painted);
 }
 
 }  // namespace turf

@@ -93,6 +93,62 @@ bool field_toward_robot(const Ground& ground, const LineSegment& seg, const Line
   return true;  // neither probe meets the field: the usual case, a wall's foot or a near edge
 }
 
+// The observation of a segment whose endpoints are in the image: end_px,
+// clipped, lambda, zeta and the field side into *o, the ground points into
+// end (1/256 mm); its status.
+Status measure(const LineSegment& seg, const Ground& ground, mm_q4 min_length, LineObservation* o, Fine (&end)[2]) {
+  const subpx_q8 xs[2] = {seg.x0, seg.x1}, ys[2] = {seg.y0, seg.y1};
+  Status met[2];
+  Pixel px[2];
+  for (int i = 0; i < 2; ++i) {
+    o->end_px[2 * i] = xs[i];
+    o->end_px[2 * i + 1] = ys[i];
+    px[i] = fine_pixel(xs[i], ys[i]);
+    met[i] = ground.meet(px[i].x, px[i].y, &end[i]);
+  }
+  if (met[0] == Status::camera_below_ground) return met[0];
+  if (met[0] != Status::ok && met[1] != Status::ok) {
+    // Both ends off the field: the whole segment is (see clip()).
+    return met[0] == Status::out_of_range || met[1] == Status::out_of_range ? Status::out_of_range
+                                                                            : Status::behind_camera;
+  }
+  for (int i = 0; i < 2; ++i) {
+    if (met[i] == Status::ok) continue;
+    Pixel at{0, 0};
+    clip(ground, px[1 - i], px[i], &at, &end[i]);
+    o->end_px[2 * i] = round_shift32(at.x, kUp);
+    o->end_px[2 * i + 1] = round_shift32(at.y, kUp);
+    o->clipped[i] = true;
+  }
+  // The line through the two ground points G0 + s d (1/256 mm; both within
+  // 8 m, so |G0| < 2^21 and |d| < 2^22). The foot of the perpendicular from
+  // the origin is F = (G0 x d) N / |d|^2 with N = (d_y, -d_x), so lambda =
+  // |G0 x d| / |d| and zeta = atan2(-F_x, F_y) = atan2(-k d_y, -k d_x), k the
+  // sign of G0 x d (the limit k > 0 when the line passes through the
+  // origin, thesis sec. 4.3.1).
+  const Fine& g0 = end[0];
+  const std::int32_t dx = end[1].x - g0.x, dy = end[1].y - g0.y;
+  if (dx == 0 && dy == 0) return Status::degenerate_segment;
+  const std::int64_t cross = std::int64_t{g0.x} * dy - std::int64_t{g0.y} * dx;  // |.| < 2^44
+  // lambda in mm_q4 = |cross| / (16 |d|) = 16 |cross| / (256 |d|), with
+  // 256 |d| < 2^30 from isqrt64(|d|^2 2^16 < 2^60).
+  const std::uint32_t length = isqrt64((square(dx) + square(dy)) << 16);
+  // |d| in 1/65536 mm against min_length (<= 1000 mm: below 2^32).
+  if (length < static_cast<std::uint32_t>(min_length) << (16 - kMmShift)) return Status::too_short;
+  const std::int64_t magnitude = cross < 0 ? -cross : cross;
+  std::int32_t lambda = 0;
+  if (div64_round(magnitude * 16, static_cast<std::int32_t>(length), &lambda) != Status::ok) {
+    return Status::out_of_range;  // cannot happen within 8 m
+  }
+  const std::int32_t k = cross < 0 ? -1 : 1;
+  Angle zeta{0};
+  (void)atan2_angle(-k * dy, -k * dx, &zeta);  // (dx, dy) != (0, 0)
+  o->lambda = lambda;
+  o->zeta = zeta;
+  o->field_toward_robot = field_toward_robot(ground, seg, *o, end);
+  return Status::ok;
+}
+
 }  // namespace
 
 Status observe_segment(const LineSegment& seg, const CameraTransform& transform, const CameraModel& camera,
@@ -113,61 +169,12 @@ Status observe_segment(const LineSegment& seg, const CameraTransform& transform,
   const Ground ground{transform, camera, square(range)};
   LineObservation o{};
   Fine end[2] = {{0, 0}, {0, 0}};
-  Status met[2];
-  Pixel px[2];
+  o.status = measure(seg, ground, params.min_length, &o, end);
   for (int i = 0; i < 2; ++i) {
-    o.end_px[2 * i] = xs[i];
-    o.end_px[2 * i + 1] = ys[i];
-    px[i] = fine_pixel(xs[i], ys[i]);
-    met[i] = ground.meet(px[i].x, px[i].y, &end[i]);
+    o.end[i] = GroundPoint{round_shift32(end[i].x, kFineShift - kMmShift), round_shift32(end[i].y, kFineShift - kMmShift)};
   }
-  const auto finish = [&](Status s) {
-    for (int i = 0; i < 2; ++i) {
-      o.end[i] = GroundPoint{round_shift32(end[i].x, kFineShift - kMmShift), round_shift32(end[i].y, kFineShift - kMmShift)};
-    }
-    o.status = s;
-    *out = o;
-    return s;
-  };
-  if (met[0] == Status::camera_below_ground) return finish(met[0]);
-  if (met[0] != Status::ok && met[1] != Status::ok) {
-    // Both ends off the field: the whole segment is (see clip()).
-    return finish(met[0] == Status::out_of_range || met[1] == Status::out_of_range ? Status::out_of_range
-                                                                                   : Status::behind_camera);
-  }
-  for (int i = 0; i < 2; ++i) {
-    if (met[i] == Status::ok) continue;
-    Pixel at{0, 0};
-    clip(ground, px[1 - i], px[i], &at, &end[i]);
-    o.end_px[2 * i] = round_shift32(at.x, kUp);
-    o.end_px[2 * i + 1] = round_shift32(at.y, kUp);
-    o.clipped[i] = true;
-  }
-  // The line through the two ground points G0 + s d (1/256 mm; both within
-  // 8 m, so |G0| < 2^21 and |d| < 2^22). The foot of the perpendicular from
-  // the origin is F = (G0 x d) N / |d|^2 with N = (d_y, -d_x), so lambda =
-  // |G0 x d| / |d| and zeta = atan2(-F_x, F_y) = atan2(-k d_y, -k d_x), k the
-  // sign of G0 x d (the limit k > 0 when the line passes through the
-  // origin, thesis sec. 4.3.1).
-  const Fine& g0 = end[0];
-  const std::int32_t dx = end[1].x - g0.x, dy = end[1].y - g0.y;
-  if (dx == 0 && dy == 0) return finish(Status::degenerate_segment);
-  const std::int64_t cross = std::int64_t{g0.x} * dy - std::int64_t{g0.y} * dx;  // |.| < 2^44
-  // lambda in mm_q4 = |cross| / (16 |d|) = 16 |cross| / (256 |d|), with
-  // 256 |d| < 2^30 from isqrt64(|d|^2 2^16 < 2^60).
-  const std::uint32_t length = isqrt64((square(dx) + square(dy)) << 16);
-  const std::int64_t magnitude = cross < 0 ? -cross : cross;
-  std::int32_t lambda = 0;
-  if (div64_round(magnitude * 16, static_cast<std::int32_t>(length), &lambda) != Status::ok) {
-    return finish(Status::out_of_range);  // cannot happen within 8 m
-  }
-  const std::int32_t k = cross < 0 ? -1 : 1;
-  Angle zeta{0};
-  (void)atan2_angle(-k * dy, -k * dx, &zeta);  // (dx, dy) != (0, 0)
-  o.lambda = lambda;
-  o.zeta = zeta;
-  o.field_toward_robot = field_toward_robot(ground, seg, o, end);
-  return finish(Status::ok);
+  *out = o;
+  return o.status;
 }
 
 }  // namespace turf

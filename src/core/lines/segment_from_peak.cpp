@@ -44,7 +44,7 @@ Status segment_from_peak(const EdgePoints& points, Polarity polarity, const Houg
     ++count;
   }
   if (count < params.min_reliability) return Status::no_segment;
-  LineSegment seg{};
+  LineSegment seg;  // every member set below (a {} would call memset)
   seg.polarity = polarity;
   seg.m = peak.m;
   seg.rho = peak.rho;
@@ -59,6 +59,7 @@ Status segment_from_peak(const EdgePoints& points, Polarity polarity, const Houg
   seg.bright = static_cast<std::int8_t>(bright >= 0 ? 1 : -1);
   seg.kind = LineKind::unknown;
   seg.field_pixels[0] = seg.field_pixels[1] = 0;
+  seg.band[0] = seg.band[1] = seg.band[2] = 0;
   *out = seg;
   return Status::ok;
 }

@@ -86,10 +86,14 @@ struct LineSigma {
   std::uint32_t zeta_bam;
 };
 inline LineSigma line_sigma_at(mm_q4 lambda) noexcept {
-  const NoiseSpan n = noise_span(lambda < 0 ? 0 : lambda);
-  return LineSigma{static_cast<std::int32_t>(interpolate(static_cast<std::uint32_t>(n.a->sigma_lambda_q4),
-                                                         static_cast<std::uint32_t>(n.b->sigma_lambda_q4), n.f)),
-                   interpolate(n.a->sigma_zeta_bam, n.b->sigma_zeta_bam, n.f)};
+  const auto l = static_cast<std::uint32_t>(lambda < 0 ? 0 : lambda);
+  const std::uint32_t k = l >> kLineNoiseStepShift;
+  const auto a = static_cast<std::int32_t>(k < kLineNoiseSteps ? k : kLineNoiseSteps);
+  const std::int32_t b = k < kLineNoiseSteps ? a + 1 : a;
+  const std::uint32_t f = k < kLineNoiseSteps ? l & ((1u << kLineNoiseStepShift) - 1) : 0;
+  return LineSigma{static_cast<std::int32_t>(interpolate(static_cast<std::uint32_t>(line_sigma_lambda_q4(a)),
+                                                         static_cast<std::uint32_t>(line_sigma_lambda_q4(b)), f)),
+                   interpolate(line_sigma_zeta_bam(a), line_sigma_zeta_bam(b), f)};
 }
 
 }  // namespace likelihood

@@ -18,22 +18,24 @@ namespace turf {
 namespace {
 
 // u_p of particle i for direction P (line_kernel::project: y, -x, then the
-// diagonals from the scratch); every position is within kPoseLimit here.
+// diagonals from the scratch: `diagonal` is its x for kappa = -45 deg, its y
+// for 45 deg; one instance serves both, for code room); every position is
+// within kPoseLimit here.
 template <int P>
-mm_q4 projection(const ParticleFilter& f, const Pose* scratch, int i) noexcept {
+mm_q4 projection(const ParticleFilter& f, const Pose* scratch, mm_q4 Pose::*diagonal, int i) noexcept {
   if (P == 0) return f.particles[i].pose.y;
   if (P == 1) return -f.particles[i].pose.x;
-  if (P == 2) return scratch[i].x;
-  return scratch[i].y;
+  return scratch[i].*diagonal;
 }
 
 // The line is a copy: its fields stay in registers through the loop.
 template <int P>
 void add_candidate(const line_kernel::LineContext& c, const SrlLine line, const ParticleFilter& f,
-                   FilterWorkspace* ws) noexcept {
+                   mm_q4 Pose::*diagonal, FilterWorkspace* ws) noexcept {
   for (int i = 0; i < kParticleCount; ++i) {
     line_kernel::PairTerms t{};
-    if (line_kernel::within_reach(c, line, line.rho - projection<P>(f, ws->poses, i), ws->poses[i].theta, &t)) {
+    const mm_q4 u = projection<P>(f, ws->poses, diagonal, i);
+    if (line_kernel::within_reach(c, line, line.rho - u, ws->poses[i].theta, &t)) {
       ws->likelihood[i] += line_kernel::pair_gaussian(t);
     }
   }
@@ -60,10 +62,10 @@ Status weigh_line(const LineReading& reading, ParticleFilter* filter, FilterWork
     for (int j = c.first; j < c.first + c.count; ++j) {
       const SrlLine& line = kSrlLines.line[j];
       switch (line.direction) {
-        case 0: add_candidate<0>(c, line, *filter, workspace); break;
-        case 1: add_candidate<1>(c, line, *filter, workspace); break;
-        case 2: add_candidate<2>(c, line, *filter, workspace); break;
-        default: add_candidate<3>(c, line, *filter, workspace); break;
+        case 0: add_candidate<0>(c, line, *filter, &Pose::x, workspace); break;
+        case 1: add_candidate<1>(c, line, *filter, &Pose::x, workspace); break;
+        case 2: add_candidate<2>(c, line, *filter, &Pose::x, workspace); break;
+        default: add_candidate<2>(c, line, *filter, &Pose::y, workspace); break;
       }
     }
     for (int i = 0; i < kParticleCount; ++i) workspace->likelihood[i] = line_kernel::mixture(c, workspace->likelihood[i]);

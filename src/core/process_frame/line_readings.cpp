@@ -13,12 +13,11 @@ Status line_readings(const LineResult& lines, LineChoice choice, StepReadings* o
   static_assert(kMaxLineSegments <= kMaxReadings, "every segment of a frame fits a step's readings");
   std::int32_t count = 0;
   for (std::int32_t i = 0; i < lines.count; ++i) {
-    const LineObservation& o = lines.observations[i];
-    if (o.status != Status::ok) continue;
-    const LineReading reading{lines.segments[i].kind, o.lambda, o.zeta};
+    LineReading reading{};
+    if (segment_reading(lines, i, &reading) != Status::ok) continue;
     if (choice == LineChoice::all) {
       out->lines[count++] = reading;
-    } else if (count == 0 || o.lambda < out->lines[0].lambda) {
+    } else if (count == 0 || reading.lambda < out->lines[0].lambda) {
       out->lines[0] = reading;
       count = 1;
     }
