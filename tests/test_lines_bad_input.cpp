@@ -216,6 +216,26 @@ void expect_observation_arguments_checked(const CameraTransform& t, const Camera
   EXPECT_EQ(observe_segment(seg, t, model, kDefaultLineParams, &o), Status::invalid_argument);
   EXPECT_EQ(observe_segment(seg, t, model, kDefaultLineParams, nullptr), Status::invalid_argument);
   EXPECT_EQ(o.lambda, 77);
+
+  // classify_band refuses a segment with no bright side or off the
+  // accumulator and a null segment, leaving the segment as it was.
+  FieldMask field{};
+  o.status = Status::ok;
+  seg.kind = LineKind::wall;
+  seg.band[0] = 7;
+  EXPECT_EQ(classify_band(field, t, model, o, &seg), Status::invalid_argument);  // bright 0
+  seg.bright = 1;
+  seg.m = kHoughAngles;
+  EXPECT_EQ(classify_band(field, t, model, o, &seg), Status::invalid_argument);
+  EXPECT_EQ(classify_band(field, t, model, o, nullptr), Status::invalid_argument);
+  EXPECT_EQ(seg.kind, LineKind::wall);
+  EXPECT_EQ(seg.band[0], 7);
+  // An unusable observation: nothing to measure against, unknown.
+  seg.m = 0;
+  o.status = Status::out_of_range;
+  EXPECT_EQ(classify_band(field, t, model, o, &seg), Status::ok);
+  EXPECT_EQ(seg.kind, LineKind::unknown);
+  EXPECT_EQ(seg.band[0] + seg.band[1] + seg.band[2], 0);
 }
 
 TEST(Lines, BadArgumentsAreRejectedAndChangeNothing) {

@@ -25,7 +25,7 @@ using testing::CorpusFile;
 ref::SegmentD to_reference(const LineSegment& s) {
   return ref::SegmentD{s.polarity, s.m, s.rho, s.votes, s.reliability, s.first, s.last,
                        s.x0 / 256.0, s.y0 / 256.0, s.x1 / 256.0, s.y1 / 256.0, s.bright, s.kind,
-                       {s.field_pixels[0], s.field_pixels[1]}, {s.band[0], s.band[1], s.band[2]}};
+                       {s.field_pixels[0], s.field_pixels[1]}, {s.band[0], s.band[1], s.band[2]}, 0};
 }
 
 double wrap_deg(double d) {

@@ -259,6 +259,12 @@ TEST(ProcessFrame, APaintedLineIsReadAtItsCentre) {
   EXPECT_EQ(segment_reading(r, 2, &reading), Status::invalid_argument);
   EXPECT_EQ(segment_reading(r, 0, nullptr), Status::invalid_argument);
   EXPECT_EQ(pair_edges(r, nullptr), Status::invalid_argument);
+  LineResult bad = r;
+  bad.count = kMaxLineSegments + 1;
+  PaintedLine untouched{true, 5, Angle{7}};
+  EXPECT_EQ(pair_edges(bad, &untouched), Status::invalid_argument);
+  EXPECT_TRUE(untouched.paired && untouched.lambda == 5 && untouched.zeta.bam == 7);
+  EXPECT_EQ(segment_reading(bad, 0, &reading), Status::invalid_argument);
 }
 
 TEST(ProcessFrame, LineReadingsTakeTheNearestOrAllUsableOnes) {

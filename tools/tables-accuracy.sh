@@ -59,6 +59,25 @@ table_exp2() {
     done
 }
 
+# Which line is it: every usable segment's kind by the truth's distance, the
+# band rule (default) on both corpora and the thesis's rule on the noisy one.
+table_kinds() {
+  local dir=${1:-build/accuracy}
+  header "truth distance [mm]" "noise, band rule: walls right / wrong / unknown" "painted lines" right wrong \
+    unknown "thesis's rule: right, wrong, unknown" "clean, band rule: right, wrong, unknown"
+  local q='(.bands + [.within_range + {from_mm: "up to", to_mm: 1500}]) | sort_by(if .from_mm == "up to" then 1499.5
+    else .from_mm end)[] | [(if .from_mm == "up to" then "**up to 1500**" elif .to_mm == null then "> \(.from_mm)"
+    else "\(.from_mm)-\(.to_mm)" end | gsub(" "; "_")), .wall.right, .wall.wrong, .wall.unknown, .line.right,
+    .line.wrong, .line.unknown, .all.right, .all.wrong, .all.unknown, .all.total] | map(tostring) | join(" ")'
+  paste_runs "$dir" "$q" kinds-corpus-default kinds-corpus-thesis kinds-corpus-clean-default |
+    while read -r b wr ww wu lr lw lu r w u n _ _ _ _ _ _ _ tr tw tu tn _ _ _ _ _ _ _ cr cw cu cn; do
+      share() { fmt 1 "$(awk -v a="$1" -v n="$2" 'BEGIN { print (n > 0 ? a / n : "") }')" pct; }
+      row "${b//_/ }" "$wr / $ww / $wu" "$lr / $lw / $lu" "$(share "$r" "$n")" "$(share "$w" "$n")" \
+        "$(share "$u" "$n")" "$(share "$tr" "$tn"), $(share "$tw" "$tn"), $(share "$tu" "$tn")" \
+        "$(share "$cr" "$cn"), $(share "$cw" "$cn"), $(share "$cu" "$cn")"
+    done
+}
+
 table_table51() {
   local dir=${1:-build/accuracy}
   header "d [mm]" "j 9 seen (thesis)" "j 9 visible" "seen while hidden" "other lines: segments (thesis)" unmatched \

@@ -8,27 +8,31 @@
 namespace turf {
 namespace eval {
 
-const LinesExperimentSpec kLinesExperiments[3] = {
+const LinesExperimentSpec kLinesExperiments[4] = {
     {LinesExperimentId::exp1, "exp1", "line400", 9, nullptr,
-     "scenario line400 (sec. 5.3.1 exp. 1): penalty line 1 (j 9) at 400 mm, -30 deg"},
+     "scenario line400 (sec. 5.3.1 exp. 1): penalty line 1 (j 9) at 400 mm, -30 deg", kMinReliability},
     {LinesExperimentId::exp2, "exp2", "touch", 1, "distance_mm",
-     "scenario touch (exp. 2): touch line 1 (j 1) at zeta 0, 100..1500 mm"},
+     "scenario touch (exp. 2): touch line 1 (j 1) at zeta 0, 100..1500 mm", kMinReliability},
     {LinesExperimentId::table51, "table51", "table51", 9, "d_mm",
-     "scenario table51 (Table 5.1): j 9 400 mm ahead, two robots d mm before it"},
+     "scenario table51 (Table 5.1): j 9 400 mm ahead, two robots d mm before it", kMinReliability},
+    {LinesExperimentId::kinds, "kinds", "", 0, nullptr,
+     "every frame: the kind of every usable segment against the wall or painted line it measures", 0},
 };
-const EnumName<LinesExperimentId> kLinesExperimentNames[3] = {
-    {LinesExperimentId::exp1, "exp1"}, {LinesExperimentId::exp2, "exp2"}, {LinesExperimentId::table51, "table51"}};
+const EnumName<LinesExperimentId> kLinesExperimentNames[4] = {{LinesExperimentId::exp1, "exp1"},
+                                                              {LinesExperimentId::exp2, "exp2"},
+                                                              {LinesExperimentId::table51, "table51"},
+                                                              {LinesExperimentId::kinds, "kinds"}};
 
 const LinesExperimentSpec& lines_experiment(LinesExperimentId id) { return kLinesExperiments[static_cast<int>(id)]; }
 
 namespace {
 
-// A kept segment: reliability >= kMinReliability and a usable observation.
-void keep_segments(const LineResult& r, LinesView* v) {
+// A kept segment: a usable observation and reliability >= min_reliability.
+void keep_segments(const LineResult& r, int min_reliability, LinesView* v) {
   for (int k = 0; k < r.count; ++k) {
     const LineSegment& g = r.segments[k];
     const LineObservation& o = r.observations[k];
-    if (o.status != Status::ok || g.reliability < kMinReliability) continue;
+    if (o.status != Status::ok || g.reliability < min_reliability) continue;
     KeptSegment s;
     s.end_px[0] = g.x0 / 256.0;
     s.end_px[1] = g.y0 / 256.0;
@@ -69,7 +73,7 @@ bool run_lines_experiment(const LinesExperimentOptions& options, LinesExperiment
     v.params = params != nullptr ? *params : Json::object();
     std::string why;
     if (!truth_edges(frame.side, &v.edges, &why)) return fail(failure, "bad_side_file", frame.pam + ": " + why);
-    keep_segments(result, &v);
+    keep_segments(result, spec.min_reliability, &v);
     out->views.push_back(std::move(v));
     return true;
   };

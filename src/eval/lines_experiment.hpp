@@ -18,7 +18,7 @@
 namespace turf {
 namespace eval {
 
-enum class LinesExperimentId : std::uint8_t { exp1, exp2, table51 };
+enum class LinesExperimentId : std::uint8_t { exp1, exp2, table51, kinds };
 
 struct LinesExperimentSpec {
   LinesExperimentId id;
@@ -27,9 +27,10 @@ struct LinesExperimentSpec {
   int line_j;            // the line measured
   const char* group_by;  // the scenario's parameter the rows are by (nullptr: one group)
   const char* about;     // for the usage text
+  int min_reliability;   // segments kept: a usable observation and this reliability
 };
-extern const LinesExperimentSpec kLinesExperiments[3];
-extern const EnumName<LinesExperimentId> kLinesExperimentNames[3];
+extern const LinesExperimentSpec kLinesExperiments[4];
+extern const EnumName<LinesExperimentId> kLinesExperimentNames[4];
 const LinesExperimentSpec& lines_experiment(LinesExperimentId id);
 
 struct LinesExperimentOptions {
@@ -52,12 +53,33 @@ struct LinesExperiment {
 // wall/line step's status.
 bool run_lines_experiment(const LinesExperimentOptions& options, LinesExperiment* out, Failure* f);
 
+// The kinds experiment (every frame): usable segments matched to a wall or a
+// painted line, by the truth's distance, with the kind the step said.
+struct KindTally {
+  int right = 0, wrong = 0, unknown = 0;
+  int total() const { return right + wrong + unknown; }
+};
+constexpr double kKindBandMm = 250, kKindRangeMm = 1500;  // the goal's range: Exp. 2's
+struct KindRow {
+  KindTally wall, line, all;
+};
+struct KindsSummary {
+  std::map<int, KindRow> by_band;  // lower bound of the truth distance band, mm; kKindRangeMm: beyond the range
+  KindRow within;                  // every band up to kKindRangeMm
+  int unmatched[3] = {0, 0, 0};    // segments matching nothing, by the kind said (wall, line, unknown)
+};
+KindsSummary summarize_kinds(const LinesExperiment& e);
+
 // The outputs: the JSON summary, the markdown tables, the CSV summary, and
 // every kept segment as CSV.
 Json lines_experiment_json(const LinesExperiment& e);
 std::string lines_experiment_markdown(const LinesExperiment& e);
 std::string lines_experiment_csv(const LinesExperiment& e);
 std::string lines_observations_csv(const LinesExperiment& e);
+// The kinds experiment's (lines_kinds_report.cpp).
+void kinds_json(const LinesExperiment& e, Json* out);
+std::string kinds_markdown(const LinesExperiment& e);
+std::string kinds_csv(const LinesExperiment& e);
 
 }  // namespace eval
 }  // namespace turf

@@ -214,6 +214,7 @@ Json lines_experiment_json(const LinesExperiment& e) {
     case LinesExperimentId::exp1: exp1_json(e, &out); break;
     case LinesExperimentId::exp2: exp2_json(e, &out); break;
     case LinesExperimentId::table51: table51_json(e, &out); break;
+    case LinesExperimentId::kinds: kinds_json(e, &out); break;
   }
   return out;
 }
@@ -223,6 +224,7 @@ std::string lines_experiment_markdown(const LinesExperiment& e) {
     case LinesExperimentId::exp1: return exp1_markdown(e);
     case LinesExperimentId::exp2: return exp2_markdown(e);
     case LinesExperimentId::table51: return table51_markdown(e);
+    case LinesExperimentId::kinds: return kinds_markdown(e);
   }
   return "";
 }
@@ -258,6 +260,7 @@ std::string lines_experiment_csv(const LinesExperiment& e) {
     case LinesExperimentId::exp1: return exp1_csv(e);
     case LinesExperimentId::exp2: return exp2_csv(e);
     case LinesExperimentId::table51: return table51_csv(e);
+    case LinesExperimentId::kinds: return kinds_csv(e);
   }
   return "";
 }

@@ -54,6 +54,11 @@ struct SegmentD {
   LineKind kind;
   int field_pixels[2];
   int band[3];  // classify_band: narrow, open, other samples
+  // classify_band: the least, over the samples measured on the field, of
+  // |band width - 50 mm| minus the core's error there (0.5 mm + 0.5 mm a
+  // metre of the band's end from the robot); <= 0 where the core may count
+  // the sample otherwise (a fuzz property). +infinity when none was measured.
+  double band_margin_mm;
 };
 // no_segment or ok, as the core.
 Status segment(const std::vector<EdgePointD>& points, Polarity polarity, const HoughPeak& peak,

@@ -5,6 +5,7 @@
 // double against the edge's ground line.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "reference/lines.hpp"
 #include "turf/field.hpp"
@@ -38,7 +39,7 @@ struct Walk {
     return std::fabs(dx * (gy - e0y) - dy * (gx - e0x)) <= width * std::hypot(dx, dy);
   }
 
-  Band sample(double x, double y) const {
+  Band sample(double x, double y, double* margin) const {
     int px = pixel_of(x, kImageWidth), py = pixel_of(y, kImageHeight);
     int& k = vertical ? py : px;
     const int limit = vertical ? kImageHeight : kImageWidth;
@@ -49,9 +50,13 @@ struct Walk {
     const bool closed = k >= 0 && k < limit;
     const double end = k - 1.5 * step;  // one pixel short of the carpet (or the border)
     double gx = e0x, gy = e0y;
-    const bool grounded = (end - (vertical ? y : x)) * step <= 0 ||
-                          ground_point(transform, camera, kind, vertical ? x : end, vertical ? end : y, &gx, &gy) ==
-                              Status::ok;
+    const bool near = (end - (vertical ? y : x)) * step <= 0;
+    const bool grounded =
+        near || ground_point(transform, camera, kind, vertical ? x : end, vertical ? end : y, &gx, &gy) == Status::ok;
+    if (grounded && !near) {
+      const double width = std::fabs(dx * (gy - e0y) - dy * (gx - e0x)) / std::hypot(dx, dy);
+      *margin = std::min(*margin, std::fabs(width - kNarrowBandMm) - (0.5 + 0.5e-3 * std::hypot(gx, gy)));
+    }
     if (grounded && within(gx, gy, kNarrowBandMm)) return closed ? Band::narrow : Band::other;
     return closed ? Band::other : Band::open;
   }
@@ -65,6 +70,7 @@ long floor_div(long a, long b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 void classify_band(const Frame& frame, const Transform& transform, const CameraConstants& camera, CameraKind kind,
                    const ObservationD& o, SegmentD* seg) {
   seg->band[0] = seg->band[1] = seg->band[2] = 0;
+  seg->band_margin_mm = std::numeric_limits<double>::infinity();
   seg->kind = LineKind::unknown;
   if (o.status != Status::ok) return;
   const double c = kHoughTrig.cos[seg->m], s = kHoughTrig.sin[seg->m];
@@ -78,7 +84,8 @@ void classify_band(const Frame& frame, const Transform& transform, const CameraC
   constexpr int kParts = kBandSamples + 1;
   for (int i = 1; i <= kBandSamples; ++i) {
     const Band b = walk.sample(static_cast<double>(floor_div(p[0] * (kParts - i) + p[2] * i, kParts)) / 256.0,
-                               static_cast<double>(floor_div(p[1] * (kParts - i) + p[3] * i, kParts)) / 256.0);
+                               static_cast<double>(floor_div(p[1] * (kParts - i) + p[3] * i, kParts)) / 256.0,
+                               &seg->band_margin_mm);
     if (b != Band::none) ++seg->band[static_cast<int>(b) - 1];
   }
   if (seg->band[0] >= kBandLine) {

@@ -4,13 +4,19 @@
 // Properties: parameters check_line_params refuses give invalid_argument and
 // an untouched result; otherwise the status is ok and the result within its
 // documented ranges (counts, polarity order, kinds, observation statuses,
-// endpoints inside the image, lambda >= 0 and within max_range); the edge
-// points, the two peaks, every segment's decisions and every observation's
-// status equal the reference's (degenerate_segment: except where the segment
-// is shorter on the field than its endpoints' error); lambda within 0.5 mm
-// and zeta within 0.05 deg of it (the differential test's bounds), plus what
-// a short segment's endpoint error adds, zeta taken modulo 180 deg for a line
-// through the robot's origin (below).
+// endpoints inside the image, lambda >= 0 and within max_range, a usable
+// segment at least min_length long, the kind the rule's counts give, a
+// painted pair only of two such line edges); the edge points, the two peaks,
+// every segment's decisions and every observation's status equal the
+// reference's (degenerate_segment and too_short: except where the segment's
+// length on the field is within its endpoints' error of the limit; the band
+// rule's counts: except where a sample's width is within the core's
+// ground-point error of 50 mm, and then the kinds follow each side's counts);
+// lambda within 0.5 mm and zeta within 0.05 deg of it (the differential
+// test's bounds), plus what a short segment's endpoint error adds, zeta taken
+// modulo 180 deg for a line through the robot's origin (below); the painted
+// pair the same where every decision is, within its edges' bounds.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -36,11 +42,32 @@ LineParams params_from(fuzz::Input* in) {
   const std::uint8_t rules = in->u8();
   if (rules >= 128) params.polarity = PolarityRule::thesis;
   if (rules % 2 == 1) params.edge_pixel = EdgePixelRule::boundary;
+  if ((rules >> 1) % 2 == 1) params.kind_rule = KindRule::thesis;
+  if ((rules >> 2) % 2 == 1) params.min_length = 0;
   if (rules >= 224) {
     params = LineParams{in->i32(), static_cast<PolarityRule>(in->u8() % 3), static_cast<EdgePixelRule>(in->u8() % 4),
-                        in->i32(), in->i32(), in->i32(), in->i32(), in->i32()};
+                        in->i32(),  in->i32(), in->i32(), in->i32(), in->i32(), static_cast<KindRule>(in->u8() % 3),
+                        in->i32()};
   }
   return params;
+}
+
+// The kind the rule gives from its counts (docs/lines.md, "Kind"); the other
+// rule's counts 0.
+bool kind_follows_counts(const LineSegment& g, const LineObservation& o, const LineParams& params) {
+  if (params.kind_rule == KindRule::thesis) {
+    const std::int32_t fewer = std::min(g.field_pixels[0], g.field_pixels[1]);
+    const LineKind kind = fewer < params.wall_field_pixels   ? LineKind::wall
+                          : fewer >= params.line_field_pixels ? LineKind::line
+                                                              : LineKind::unknown;
+    return g.kind == kind && g.band[0] == 0 && g.band[1] == 0 && g.band[2] == 0;
+  }
+  if (g.field_pixels[0] != 0 || g.field_pixels[1] != 0 || g.band[0] + g.band[1] + g.band[2] > kBandSamples) return false;
+  if (o.status != Status::ok) return g.kind == LineKind::unknown && g.band[0] + g.band[1] + g.band[2] == 0;
+  const LineKind kind = g.band[0] >= kBandLine ? LineKind::line
+                        : g.band[1] >= kBandWall && g.band[0] == 0 && o.field_toward_robot ? LineKind::wall
+                                                                                          : LineKind::unknown;
+  return g.kind == kind;
 }
 
 // The result within its documented ranges.
@@ -56,28 +83,51 @@ void check_ranges(const LineResult& r, const LineParams& params) {
     for (const subpx_q8 v : {g.x0, g.x1}) FUZZ_CHECK(v >= -128 && v <= (kImageWidth - 1) * 256 + 128);
     for (const subpx_q8 v : {g.y0, g.y1}) FUZZ_CHECK(v >= -128 && v <= (kImageHeight - 1) * 256 + 128);
     FUZZ_CHECK(is_one_of(o.status, {Status::ok, Status::behind_camera, Status::out_of_range,
-                                    Status::degenerate_segment, Status::camera_below_ground}));
-    if (o.status == Status::ok) FUZZ_CHECK(o.lambda >= 0 && o.lambda <= params.max_range);
+                                    Status::degenerate_segment, Status::too_short, Status::camera_below_ground}));
+    if (o.status == Status::ok) {
+      FUZZ_CHECK(o.lambda >= 0 && o.lambda <= params.max_range);
+      // mm_q4 endpoints: each within 1/32 mm of the 1/256 mm ones the length was taken from.
+      FUZZ_CHECK(std::hypot(o.end[1].x - o.end[0].x, o.end[1].y - o.end[0].y) >= params.min_length - 1.0);
+    }
+    FUZZ_CHECK(kind_follows_counts(g, o, params));
   }
+  const PaintedLine& p = r.painted;
+  if (!p.paired) return;
+  FUZZ_CHECK(r.count == 2);
+  const LineObservation& a = r.observations[0];
+  const LineObservation& b = r.observations[1];
+  FUZZ_CHECK(a.status == Status::ok && b.status == Status::ok && r.segments[0].kind == LineKind::line &&
+             r.segments[1].kind == LineKind::line && a.field_toward_robot != b.field_toward_robot);
+  const LineObservation& near = a.field_toward_robot ? a : b;
+  const LineObservation& far = a.field_toward_robot ? b : a;
+  FUZZ_CHECK(far.lambda >= near.lambda && far.lambda - near.lambda <= kPairGap);
+  FUZZ_CHECK(p.lambda >= near.lambda && p.lambda <= far.lambda);
+  const std::int32_t dz = (far.zeta - near.zeta).signed_bam();
+  FUZZ_CHECK(dz <= static_cast<std::int32_t>(kPairZeta.bam) && dz >= -static_cast<std::int32_t>(kPairZeta.bam));
 }
 
-// One observation against the reference's (its segment's decisions equal).
-void check_observation(const LineObservation& o, const ref::ObservationD& qo) {
+// One observation against the reference's (its segment's decisions equal);
+// false where the statuses may differ and do. *bound: how far lambda may be
+// from the reference's (mm).
+bool check_observation(const LineObservation& o, const ref::ObservationD& qo, const LineParams& params,
+                       double* bound, double* zeta_bound) {
   // The segment's length on the field, mm (the reference's).
   const double length = std::hypot(qo.end_mm[2] - qo.end_mm[0], qo.end_mm[3] - qo.end_mm[1]);
-  // degenerate_segment is decided on the core's 1/256 mm grid, the
-  // reference's on exact equality: where the endpoints meet the field
-  // closer than their error (0.1 mm each), either may say it, and the side
-  // that says ok must see at most 0.2 mm (a fuzz finding: a segment 1/16 px
-  // and 0.004 mm long, seen from a lens 0.6 mm above the field).
-  if (o.status != qo.status && is_one_of(o.status, {Status::ok, Status::degenerate_segment}) &&
-      is_one_of(qo.status, {Status::ok, Status::degenerate_segment})) {
+  // degenerate_segment and too_short are decided on the core's 1/256 mm
+  // endpoints, the reference's on its own: where the endpoints meet the
+  // field closer than their error (0.1 mm each) or the segment's length is
+  // within 0.2 mm of min_length, either may say it (a fuzz finding: a
+  // segment 1/16 px and 0.004 mm long, seen from a lens 0.6 mm above the
+  // field, ok in one and degenerate in the other).
+  const std::initializer_list<Status> length_decisions{Status::ok, Status::degenerate_segment, Status::too_short};
+  if (o.status != qo.status && is_one_of(o.status, length_decisions) && is_one_of(qo.status, length_decisions)) {
     const double core_length = std::hypot(o.end[1].x - o.end[0].x, o.end[1].y - o.end[0].y) / 16.0;
-    FUZZ_CHECK((o.status == Status::ok ? core_length : length) <= 0.2);
-    return;
+    const double limit = params.min_length / 16.0;
+    FUZZ_CHECK(std::fmin(length, core_length) <= 0.2 || std::fabs(length - limit) <= 0.2);
+    return false;
   }
   FUZZ_CHECK(o.status == qo.status);
-  if (o.status != Status::ok) return;
+  if (o.status != Status::ok) return true;
   double dz = angle_to_deg_q16(o.zeta) / 65536.0 - qo.zeta_deg;
   while (dz > 180) dz -= 360;
   while (dz <= -180) dz += 360;
@@ -91,6 +141,7 @@ void check_observation(const LineObservation& o, const ref::ObservationD& qo) {
   const double turn = length > 0 ? 0.2 / length : 3.2;  // radians
   const double reach = std::fmax(std::hypot(qo.end_mm[0], qo.end_mm[1]), std::hypot(qo.end_mm[2], qo.end_mm[3]));
   const double lambda = o.lambda / 16.0, lambda_bound = 0.5 + turn * reach;
+  *bound = lambda_bound;
   FUZZ_CHECK(std::fabs(lambda - qo.lambda_mm) <= lambda_bound);
   // A line through the robot's origin to within that bound has two normals:
   // (lambda, zeta) and (-lambda, zeta + 180 deg) are the same line, and the
@@ -100,24 +151,55 @@ void check_observation(const LineObservation& o, const ref::ObservationD& qo) {
     FUZZ_CHECK(lambda + qo.lambda_mm <= lambda_bound);
     dz -= std::copysign(180.0, dz);
   }
-  FUZZ_CHECK(std::fabs(dz) <= 0.05 + turn * 180.0 / 3.14159265358979);
+  *zeta_bound = 0.05 + turn * 180.0 / 3.14159265358979;
+  FUZZ_CHECK(std::fabs(dz) <= *zeta_bound);
+  return true;
 }
 
 // The reference, end to end: every decision equal, the observations within bounds.
-void check_against_reference(const LineResult& r, const ref::LinesD& d) {
+void check_against_reference(const LineResult& r, const ref::LinesD& d, const LineParams& params) {
   FUZZ_CHECK(static_cast<long>(d.points.size()) == r.edge_points + r.edge_points_dropped);
   for (int p = 0; p < kPolarities; ++p) {
     FUZZ_CHECK(d.hough.peaks[p].votes == r.peaks[p].votes && d.hough.peaks[p].m == r.peaks[p].m &&
                d.hough.peaks[p].rho == r.peaks[p].rho);
   }
   FUZZ_CHECK(static_cast<long>(d.segments.size()) == r.count);
+  bool same = true;  // every decision the pair depends on
+  double bound = 0, zeta_bound = 0;
   for (int k = 0; k < r.count; ++k) {
     const LineSegment& g = r.segments[k];
     const ref::SegmentD& q = d.segments[static_cast<std::size_t>(k)];
     FUZZ_CHECK(g.polarity == q.polarity && g.reliability == q.reliability && g.first == q.first && g.last == q.last &&
-               g.kind == q.kind && g.field_pixels[0] == q.field_pixels[0] && g.field_pixels[1] == q.field_pixels[1]);
-    check_observation(r.observations[k], d.observations[static_cast<std::size_t>(k)]);
+               g.field_pixels[0] == q.field_pixels[0] && g.field_pixels[1] == q.field_pixels[1]);
+    double b = 0, zb = 0;
+    const bool status_same =
+        check_observation(r.observations[k], d.observations[static_cast<std::size_t>(k)], params, &b, &zb);
+    bound = std::fmax(bound, b);
+    zeta_bound = std::fmax(zeta_bound, zb);
+    const bool counts_same = g.band[0] == q.band[0] && g.band[1] == q.band[1] && g.band[2] == q.band[2];
+    // A sample may count otherwise only where its width is within the core's error of the threshold.
+    if (status_same) FUZZ_CHECK(counts_same || q.band_margin_mm <= 0);
+    if (status_same && counts_same) FUZZ_CHECK(g.kind == q.kind);
+    same = same && status_same && counts_same;
   }
+  if (!same) return;
+  if (r.painted.paired != d.painted.paired) {
+    // The pair's limits (gap 0 .. 100 mm, zeta within 10 deg) on the core's
+    // lambdas and zetas: either may pair where the reference's gap or zeta
+    // difference is within the edges' bounds of a limit (a fuzz finding: two
+    // edges on one line, gap -0.02 mm in the reference and 0 in the core).
+    FUZZ_CHECK(r.count == 2);
+    const ref::ObservationD &a = d.observations[0], &b = d.observations[1];
+    const ref::ObservationD& near = a.field_toward_robot ? a : b;
+    const ref::ObservationD& far = a.field_toward_robot ? b : a;
+    const double gap = far.lambda_mm - near.lambda_mm;
+    const double dz = std::remainder(far.zeta_deg - near.zeta_deg, 360.0);
+    const bool at_gap = std::fabs(gap) <= 2 * bound || std::fabs(gap - kPairGap / 16.0) <= 2 * bound;
+    FUZZ_CHECK(at_gap || std::fabs(std::fabs(dz) - 10.0) <= 2 * zeta_bound);
+    return;
+  }
+  if (!r.painted.paired) return;
+  FUZZ_CHECK(std::fabs(r.painted.lambda / 16.0 - d.painted.lambda_mm) <= bound);
 }
 
 }  // namespace
@@ -141,6 +223,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FUZZ_CHECK(s == Status::ok);
   check_ranges(g_result, params);
   check_against_reference(
-      g_result, ref::extract_lines(g_frame, cams.exact, kErs1100Camera, camera.kind, params, ref::Flavour::reference));
+      g_result, ref::extract_lines(g_frame, cams.exact, kErs1100Camera, camera.kind, params, ref::Flavour::reference),
+      params);
   return 0;
 }

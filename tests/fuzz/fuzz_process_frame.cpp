@@ -55,6 +55,33 @@ void check_stages_alone(const FrameInput& input, const StepReadings& landmarks_o
   FUZZ_CHECK(step.replaced == r.step.replaced && step.rejected == r.step.rejected);
 }
 
+// Segment j's SRL reading by its rule (process_frame.hpp): none when unusable
+// or the pair's second edge; the pair's centre; a painted line's edge moved
+// 12.5 mm to the centre; anything else as observed.
+void check_segment_reading(const LineResult& lines, int j) {
+  const LineObservation& o = lines.observations[j];
+  LineReading x{};
+  const Status s = segment_reading(lines, j, &x);
+  if (o.status != Status::ok || (lines.painted.paired && j > 0)) {
+    FUZZ_CHECK(s == Status::no_segment);
+    return;
+  }
+  FUZZ_CHECK(s == Status::ok);
+  if (lines.painted.paired) {
+    FUZZ_CHECK(x.kind == LineKind::line && x.lambda == lines.painted.lambda && x.zeta.bam == lines.painted.zeta.bam);
+    return;
+  }
+  FUZZ_CHECK(x.kind == lines.segments[j].kind);
+  constexpr mm_q4 kHalf = kMmOne * 25 / 2;
+  if (x.kind != LineKind::line) {
+    FUZZ_CHECK(x.lambda == o.lambda && x.zeta.bam == o.zeta.bam);
+  } else if (o.field_toward_robot || o.lambda >= kHalf) {
+    FUZZ_CHECK(x.lambda == o.lambda + (o.field_toward_robot ? kHalf : -kHalf) && x.zeta.bam == o.zeta.bam);
+  } else {
+    FUZZ_CHECK(x.lambda == kHalf - o.lambda && x.zeta.bam == o.zeta.bam + (1u << 31));
+  }
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -112,17 +139,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int offered = input.landmark_count + usable;
   FUZZ_CHECK(r.readings.landmark_count == (offered < kMaxReadings ? offered : kMaxReadings));
   FUZZ_CHECK(r.landmarks_unread == offered - r.readings.landmark_count);
+  for (int j = 0; j < r.lines.count; ++j) check_segment_reading(r.lines, j);
   for (int k = 0; k < r.readings.line_count; ++k) {
-    bool from_an_observation = false;
+    const LineReading& reading = r.readings.lines[k];
+    bool from_a_segment = false;
     for (int j = 0; j < r.lines.count; ++j) {
-      const LineObservation& o = r.lines.observations[j];
-      if (o.status != Status::ok) continue;
-      if (g_settings.line_choice == LineChoice::nearest) FUZZ_CHECK(r.readings.lines[k].lambda <= o.lambda);
-      from_an_observation = from_an_observation || (o.lambda == r.readings.lines[k].lambda &&
-                                                    o.zeta.bam == r.readings.lines[k].zeta.bam &&
-                                                    r.lines.segments[j].kind == r.readings.lines[k].kind);
+      LineReading x{};
+      if (segment_reading(r.lines, j, &x) != Status::ok) continue;
+      if (g_settings.line_choice == LineChoice::nearest) FUZZ_CHECK(reading.lambda <= x.lambda);
+      from_a_segment = from_a_segment ||
+                       (x.lambda == reading.lambda && x.zeta.bam == reading.zeta.bam && x.kind == reading.kind);
     }
-    FUZZ_CHECK(from_an_observation);
+    FUZZ_CHECK(from_a_segment);
   }
 
   check_stages_alone(input, landmarks_only, s, g_result);
