@@ -228,6 +228,13 @@ void expect_observation_arguments_checked(const CameraTransform& t, const Camera
   seg.m = kHoughAngles;
   EXPECT_EQ(classify_band(field, t, model, o, &seg), Status::invalid_argument);
   EXPECT_EQ(classify_band(field, t, model, o, nullptr), Status::invalid_argument);
+  seg.m = 0;
+  o.end_px[2] = 88 * 256;  // a usable observation's endpoint outside the image
+  EXPECT_EQ(classify_band(field, t, model, o, &seg), Status::invalid_argument);
+  o.end_px[2] = 0;
+  o.end[1].x = 8001 * kMmOne;  // or beyond 8 m on the field
+  EXPECT_EQ(classify_band(field, t, model, o, &seg), Status::invalid_argument);
+  o.end[1].x = 0;
   EXPECT_EQ(seg.kind, LineKind::wall);
   EXPECT_EQ(seg.band[0], 7);
   // An unusable observation: nothing to measure against, unknown.

@@ -1,4 +1,4 @@
-// Which line is it (docs/lines.md, "Kind from the band"): walls and painted
+// Which line is it (docs/lines.md, "Kind"): walls and painted
 // lines of the noisy corpus (build/corpus, seed 1), each with the kind the
 // band rule must give, and the thesis's rule on the same frames where it
 // fails. Truth distances are the frames' side files (docs/accuracy.md).

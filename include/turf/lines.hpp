@@ -284,16 +284,19 @@ struct LineObservation {
 Status observe_segment(const LineSegment& segment, const CameraTransform& transform, const CameraModel& camera,
                        const LineParams& params, LineObservation* out) noexcept;
 
-// KindRule::band (docs/lines.md, "Kind from the band"), after
+// KindRule::band (docs/lines.md, "Kind"), after
 // observe_segment: at kBandSamples points of the usable part, the run of
 // non-carpet pixels from the edge toward its bright side (along the image
 // axis nearer the edge's normal), measured on the field against the edge's
 // ground line. narrow: carpet again within 2 x 25 mm; open: no carpet up to
-// the border and wider than 4 x 25 mm (or off the field). line: two narrow
-// and no open; wall: two open, no narrow, and the carpet on the robot's side
-// (a far edge has carpet beyond it); else unknown. An unusable observation
-// leaves the kind unknown. Sets segment->kind and segment->band.
-// Statuses: invalid_argument (null pointer, bad segment).
+// the border and wider than 2 x 25 mm (or off the field); other: the rest.
+// line: kBandLine narrow samples or more; wall: kBandWall open, none narrow,
+// and the carpet on the robot's side (a far edge has carpet beyond it); else
+// unknown. An unusable observation leaves the kind unknown. Sets
+// segment->kind and segment->band (narrow, open, other).
+// Statuses: invalid_argument (null pointer, bad segment, a usable
+// observation with endpoints outside the image or beyond 8 m; nothing
+// written).
 constexpr int kBandSamples = 5, kBandLine = 2, kBandWall = 3;
 Status classify_band(const FieldMask& field, const CameraTransform& transform, const CameraModel& camera,
                      const LineObservation& observation, LineSegment* segment) noexcept;

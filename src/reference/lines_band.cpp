@@ -1,5 +1,5 @@
 // The reference of the wall/line step's kind from the band and of the
-// painted pair (docs/lines.md, "Kind from the band", "One reading a painted
+// painted pair (docs/lines.md, "Kind", "One reading a painted
 // line"), from the same rules in double: the samples and the pixel walk on
 // the core's grid (they are decisions), the band's width on the field in
 // double against the edge's ground line.

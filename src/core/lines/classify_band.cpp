@@ -1,9 +1,10 @@
 // Wall, painted line or unknown from the band of non-carpet pixels beyond the
-// edge, measured on the field (docs/lines.md, "Kind from the band"): a
+// edge, measured on the field (docs/lines.md, "Kind"): a
 // painted line is a white band 25 mm wide with carpet on both sides, a wall
 // a white rise with no carpet beyond it.
 #include <cstdint>
 
+#include "core/numerics/floor_div.hpp"
 #include "turf/field.hpp"
 #include "turf/lines.hpp"
 #include "turf/numerics.hpp"
@@ -30,9 +31,6 @@ int pixel_of(subpx_q8 v, int size) {
   const int k = (v + kSubpxOne / 2) >> kSubpxShift;
   return k < size ? k : size - 1;
 }
-
-// floor(a / b), b > 0.
-constexpr std::int32_t floor_div(std::int32_t a, std::int32_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 bool is_field(const FieldMask& field, int x, int y) { return ((field.bits[y][x >> 5] >> (x & 31)) & 1u) != 0; }
 
@@ -84,6 +82,22 @@ struct Sampler {
   }
 };
 
+// An observation as observe_segment makes one: its endpoints in the image and
+// on the field within 8 m (so that no sum or product below overflows).
+bool usable_observation(const LineObservation& o) {
+  constexpr subpx_q8 kHalf = kSubpxOne / 2;
+  constexpr mm_q4 kFar = 8000 * kMmOne;
+  for (int i = 0; i < 2; ++i) {
+    const subpx_q8 x = o.end_px[2 * i], y = o.end_px[2 * i + 1];
+    if (x < -kHalf || x > (kImageWidth - 1) * kSubpxOne + kHalf || y < -kHalf ||
+        y > (kImageHeight - 1) * kSubpxOne + kHalf || o.end[i].x < -kFar || o.end[i].x > kFar ||
+        o.end[i].y < -kFar || o.end[i].y > kFar) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 Status classify_band(const FieldMask& field, const CameraTransform& transform, const CameraModel& camera,
@@ -92,6 +106,8 @@ Status classify_band(const FieldMask& field, const CameraTransform& transform, c
       (segment->bright != 1 && segment->bright != -1)) {
     return Status::invalid_argument;
   }
+  const subpx_q8* p = observation.end_px;
+  if (observation.status == Status::ok && !usable_observation(observation)) return Status::invalid_argument;
   LineSegment& seg = *segment;
   seg.band[0] = seg.band[1] = seg.band[2] = 0;
   seg.kind = LineKind::unknown;
@@ -105,7 +121,6 @@ Status classify_band(const FieldMask& field, const CameraTransform& transform, c
   const std::int32_t toward = seg.bright * (vertical ? s : c);
   const Sampler sampler{field, transform, camera, line, vertical, toward > 0 ? 1 : -1};
   // kBandSamples samples, evenly spaced inside the usable part.
-  const subpx_q8* p = observation.end_px;
   constexpr int kParts = kBandSamples + 1;
   for (int i = 1; i <= kBandSamples; ++i) {
     const Band b = sampler.sample(floor_div(p[0] * (kParts - i) + p[2] * i, kParts),

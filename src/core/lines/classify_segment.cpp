@@ -3,17 +3,12 @@
 #include <cstdint>
 
 #include "core/numerics/bits.hpp"
+#include "core/numerics/floor_div.hpp"
 #include "turf/lines.hpp"
 
 namespace turf {
 
 namespace {
-
-// floor(a / b) for b != 0 (C++ division truncates toward zero).
-constexpr std::int32_t floor_div(std::int32_t a, std::int32_t b) noexcept {
-  const std::int32_t q = a / b;
-  return (a % b != 0 && ((a < 0) != (b < 0))) ? q - 1 : q;
-}
 
 constexpr std::int32_t clamp_column(std::int32_t k) noexcept {
   return k < 0 ? 0 : k > kImageWidth ? kImageWidth : k;
