@@ -131,7 +131,8 @@ Status segment(const std::vector<EdgePointD>& points, Polarity polarity, const H
   double c = 0, s = 0;
   trig(peak.m, flavour, &c, &s);
   const double near = params.near_distance_q4 / 16.0;
-  SegmentD seg{polarity, peak.m, peak.rho, peak.votes, 0, -1, -1, 0, 0, 0, 0, 1, LineKind::unknown, {0, 0}, {0, 0, 0}, 0};
+  SegmentD seg{polarity, peak.m, peak.rho, peak.votes, 0, -1, -1, 0, 0, 0, 0, 1, LineKind::unknown, {0, 0}, {0, 0, 0},
+               0};
   double t_min = 0, t_max = 0;
   int bright = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {

@@ -62,8 +62,9 @@ bool kind_follows_counts(const LineSegment& g, const LineObservation& o, const L
                                                               : LineKind::unknown;
     return g.kind == kind && g.band[0] == 0 && g.band[1] == 0 && g.band[2] == 0;
   }
-  if (g.field_pixels[0] != 0 || g.field_pixels[1] != 0 || g.band[0] + g.band[1] + g.band[2] > kBandSamples) return false;
-  if (o.status != Status::ok) return g.kind == LineKind::unknown && g.band[0] + g.band[1] + g.band[2] == 0;
+  const int samples = g.band[0] + g.band[1] + g.band[2];
+  if (g.field_pixels[0] != 0 || g.field_pixels[1] != 0 || samples > kBandSamples) return false;
+  if (o.status != Status::ok) return g.kind == LineKind::unknown && samples == 0;
   const LineKind kind = g.band[0] >= kBandLine ? LineKind::line
                         : g.band[1] >= kBandWall && g.band[0] == 0 && o.field_toward_robot ? LineKind::wall
                                                                                           : LineKind::unknown;

@@ -41,7 +41,8 @@ struct EdgeLine {
   std::int64_t length;
   // Whether g is within `width` of the line.
   bool within(const GroundPoint& g, mm_q4 width) const {
-    const std::int64_t cross = std::int64_t{dx} * (std::int64_t{g.y} - e0.y) - std::int64_t{dy} * (std::int64_t{g.x} - e0.x);
+    const std::int64_t cross =
+        std::int64_t{dx} * (std::int64_t{g.y} - e0.y) - std::int64_t{dy} * (std::int64_t{g.x} - e0.x);
     return (cross < 0 ? -cross : cross) <= width * length;
   }
 };

@@ -171,7 +171,8 @@ Status observe_segment(const LineSegment& seg, const CameraTransform& transform,
   Fine end[2] = {{0, 0}, {0, 0}};
   o.status = measure(seg, ground, params.min_length, &o, end);
   for (int i = 0; i < 2; ++i) {
-    o.end[i] = GroundPoint{round_shift32(end[i].x, kFineShift - kMmShift), round_shift32(end[i].y, kFineShift - kMmShift)};
+    o.end[i] = GroundPoint{round_shift32(end[i].x, kFineShift - kMmShift),
+                           round_shift32(end[i].y, kFineShift - kMmShift)};
   }
   *out = o;
   return o.status;
