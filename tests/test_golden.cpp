@@ -329,11 +329,11 @@ const Golden kGolden[] = {
     {"exp_neg_q30", digest_exp, 0x343645cc10681431ull},
     {"div_round", digest_division, 0x69a06fc93ebdeb13ull},
     {"kHoughTrig", digest_tables, 0x67ccafcc9e2d799aull},
-    {"extract_lines", digest_lines, 0x666f7d38d25fe80full},
+    {"extract_lines", digest_lines, 0x0a5d24e0fadac3efull},
     {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
     {"extract_landmarks", digest_landmarks, 0x5782dea0b919ec47ull},
     {"srl", digest_srl, 0x0a1f94a43f594f09ull},
-    {"process_frame", digest_process_frame, 0x0c8b98edeeb91c9full},
+    {"process_frame", digest_process_frame, 0x610f697c9ada287full},
 };
 
 // The corpus frames the extract_lines digest is over.

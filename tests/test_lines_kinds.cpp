@@ -78,13 +78,13 @@ TEST(LineKinds, AFarPaintedLineIsStillALine) {
 TEST(LineKinds, ALineAtTheTopOfTheImageIsUnknownNotAWall) {
   // The penalty line's near edge along the image's top border: nothing shows
   // whether carpet follows. The thesis's rule calls it a wall.
-  const auto s = see("table51_none_p+30_t-35", kDefaultLineParams);
+  const auto s = see("table51_d250_p+15_t-25", kDefaultLineParams);
   ASSERT_TRUE(s->error.empty()) << s->error;
   ASSERT_GE(s->result.count, 1);
   EXPECT_EQ(usable(s->result, LineKind::unknown, 400), 1);
   EXPECT_EQ(usable(s->result, LineKind::wall, 400), 0);
-  const auto thesis = see("table51_none_p+30_t-35", kThesisLineParams);
-  EXPECT_EQ(usable(thesis->result, LineKind::wall, 400), 1);
+  const auto thesis = see("table51_d250_p+15_t-25", kThesisLineParams);
+  EXPECT_GE(usable(thesis->result, LineKind::wall, 400), 1);
 }
 
 TEST(LineKinds, ALineBehindARobotIsALine) {

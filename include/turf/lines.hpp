@@ -85,7 +85,7 @@ struct LineParams {
 
 // The documented defaults (docs/lines.md, "Parameters").
 constexpr LineParams kDefaultLineParams{
-    40, PolarityRule::gradient, EdgePixelRule::mixed, 16, 2, 30, 1000, 4000 * kMmOne, KindRule::band, 50 * kMmOne,
+    40, PolarityRule::gradient, EdgePixelRule::mixed, 16, 10, 30, 1000, 4000 * kMmOne, KindRule::band, 50 * kMmOne,
 };
 
 // The thesis's variant of every rule the project changed: left/right polarity,
