@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "core/localization/line_noise_model.hpp"
 #include "core/numerics/exp_kernel.hpp"
 #include "core/numerics/trig_kernel.hpp"
 #include "turf/camera.hpp"
@@ -134,10 +135,9 @@ constexpr Exp2Table make_exp2_table() {
   return t;
 }
 
-// Eq. 4.3.12-4.3.13 with the printed coefficients as exact integers, lambda
-// in whole mm: sigma_lambda in 1e-4 mm, sigma_zeta in 1e-7 deg.
-constexpr std::int64_t sigma_lambda_e4(std::int64_t l) { return 2 * l * l - 869 * l + 196950; }
-constexpr std::int64_t sigma_zeta_e7(std::int64_t l) { return 7 * l * l + 7000 * l + 33993000; }
+// Eq. 4.3.12-4.3.13 (line_noise_model.hpp).
+using line_noise_model::sigma_lambda_e4;
+using line_noise_model::sigma_zeta_e7;
 constexpr std::int64_t div_round_u(std::int64_t num, std::int64_t den) { return (2 * num + den) / (2 * den); }
 
 constexpr std::int64_t kInvSqrt2Q30 = 759250125;  // 2^30 / sqrt 2, rounded
