@@ -333,7 +333,7 @@ const Golden kGolden[] = {
     {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
     {"extract_landmarks", digest_landmarks, 0x5782dea0b919ec47ull},
     {"srl", digest_srl, 0x0a1f94a43f594f09ull},
-    {"process_frame", digest_process_frame, 0x610f697c9ada287full},
+    {"process_frame", digest_process_frame, 0xf9536f7ad234129aull},
 };
 
 // The corpus frames the extract_lines digest is over.

@@ -161,6 +161,18 @@ TEST(Localization, LandmarkLikelihoodPeaksAtTheTruth) {
   ASSERT_EQ(landmark_likelihood(Pose{at.x, at.y, angle_of(truth.theta + sb)}, r, kDefaultFilterParams, &l1),
             Status::ok);
   EXPECT_NEAR(l1, peak * std::exp(-0.5), peak * 5e-3);
+  // One distance sd farther from the landmark, along the read direction: exp(-1/2) too.
+  const double direction = (truth.theta + angle_to_deg_q16(r.bearing) / 65536.0) * kPi / 180;
+  const Pose back{q4(truth.x - sd * std::cos(direction)), q4(truth.y - sd * std::sin(direction)), at.theta};
+  likelihood_q31 l3 = 0;
+  ASSERT_EQ(landmark_likelihood(back, r, kDefaultFilterParams, &l3), Status::ok);
+  EXPECT_NEAR(l3, peak * std::exp(-0.5), peak * 5e-3);
+  // One bearing sd's distance across it (d sigma_b, the model's reading of a bearing error): the same.
+  const double across = d * sb * kPi / 180;
+  const Pose aside{q4(truth.x + across * std::sin(direction)), q4(truth.y - across * std::cos(direction)), at.theta};
+  likelihood_q31 l4 = 0;
+  ASSERT_EQ(landmark_likelihood(aside, r, kDefaultFilterParams, &l4), Status::ok);
+  EXPECT_NEAR(l4, peak * std::exp(-0.5), peak * 5e-3);
   // Another landmark's reading from here: nothing.
   ASSERT_EQ(landmark_likelihood(at, exact_landmark_reading(truth, 3), kDefaultFilterParams, &l2), Status::ok);
   likelihood_q31 other = 0;

@@ -260,9 +260,12 @@ LineNoise line_noise(mm_q4 lambda_j) noexcept;
 // Statuses: invalid_argument (a null pointer, lambda < 0, a kind with no name).
 Status line_likelihood(const Pose& pose, const LineReading& reading, likelihood_q31* out) noexcept;
 
-// The same for a landmark: distance and bearing from the pose to the
-// landmark, Gaussian with the FilterParams' sd (distance sd at the predicted
-// distance). Statuses: invalid_argument (also an unknown landmark, distance <= 0).
+// The same for a landmark: where the reading puts the landmark seen from the
+// pose (the read distance along theta + bearing) against where it is, along
+// that direction with the distance sd (FilterParams, at the read distance)
+// and across it with the read distance times the bearing sd, each Gaussian
+// (docs/localization.md). Statuses: invalid_argument (also an unknown
+// landmark, distance <= 0).
 Status landmark_likelihood(const Pose& pose, const LandmarkReading& reading, const FilterParams& params,
                            likelihood_q31* out) noexcept;
 

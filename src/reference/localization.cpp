@@ -127,13 +127,14 @@ double landmark_sd(double d, const FilterParams& p) {
 
 double landmark_likelihood(const PoseD& p, const LandmarkReadingD& r, const FilterParams& params, Cutoff cutoff) {
   const Landmark& l = kLandmarks[r.landmark];
-  const double dx = l.x / kQ16 - p.x, dy = l.y / kQ16 - p.y;
-  const double d = std::hypot(dx, dy);
-  if (d == 0) return 0;
-  const double bearing_j = deg(std::atan2(dy, dx)) - p.theta;
-  const double sd = landmark_sd(d, params), sb = params.landmark_bearing_sd_deg_q16 / kQ16;
-  const double dd = r.distance - d, db = wrap_deg(r.bearing - bearing_j);
-  const double e = dd * dd / (2 * sd * sd) + db * db / (2 * sb * sb);
+  const double vx = l.x / kQ16 - p.x, vy = l.y / kQ16 - p.y;
+  const double ux = std::cos(rad(p.theta + r.bearing)), uy = std::sin(rad(p.theta + r.bearing));
+  // Along the read direction the read distance, across it nothing (landmark_kernel.hpp).
+  const double along = vx * ux + vy * uy, across = vy * ux - vx * uy;
+  const double sd = landmark_sd(r.distance, params), sb = params.landmark_bearing_sd_deg_q16 / kQ16;
+  const double lateral = r.distance * rad(sb);
+  const double dd = r.distance - along;
+  const double e = dd * dd / (2 * sd * sd) + across * across / (2 * lateral * lateral);
   if (cutoff == Cutoff::exponent16 && e >= 16.0) return 0;
   return std::exp(-e) / (2 * kPi * sd * sb);
 }

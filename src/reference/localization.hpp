@@ -116,11 +116,11 @@ double line_likelihood(const PoseD& pose, const LineReadingD& reading, Cutoff cu
 // candidate at the read lambda, over the candidates' count (WeighResult::best).
 double line_best(const LineReadingD& reading);
 
-// The landmark model (localization.hpp): distance d and bearing b from the
-// pose to kLandmarks[k]; Gaussian in each, sigma_b = landmark_bearing_sd,
-// sigma_d = max(landmark_distance_sd * d, landmark_distance_sd_min) at the
-// predicted d; 1 / (2 pi sigma_d sigma_b) exp(...) in 1 / (mm deg). 0 on the
-// landmark's axis (d = 0).
+// The landmark model (localization.hpp): with u the read direction theta +
+// b and v = kLandmarks[k] - pose, the read distance d against v.u with sigma_d
+// = max(landmark_distance_sd * d, landmark_distance_sd_min) and u x v against
+// 0 with d sigma_b (sigma_b = landmark_bearing_sd in radians), Gaussian in
+// each; 1 / (2 pi sigma_d sigma_b) exp(...) in 1 / (mm deg), sigma_b in deg.
 double landmark_likelihood(const PoseD& pose, const LandmarkReadingD& reading, const FilterParams& params,
                            Cutoff cutoff = Cutoff::none);
 double landmark_best(const LandmarkReadingD& reading, const FilterParams& params);

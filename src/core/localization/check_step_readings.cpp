@@ -9,6 +9,7 @@
 namespace turf {
 
 Status check_step_readings(const StepReadings& r, const FilterParams& params) noexcept {
+  (void)params;  // no reading's validity depends on them (srl_step checks them on their own)
   if (r.line_count < 0 || r.line_count > kMaxReadings || r.landmark_count < 0 || r.landmark_count > kMaxReadings) {
     return Status::invalid_argument;
   }
@@ -16,8 +17,7 @@ Status check_step_readings(const StepReadings& r, const FilterParams& params) no
     if (!line_kernel::valid(r.lines[i])) return Status::invalid_argument;
   }
   for (std::int32_t i = 0; i < r.landmark_count; ++i) {
-    landmark_kernel::LandmarkContext c{};
-    if (!landmark_kernel::make_context(r.landmarks[i], params, &c)) return Status::invalid_argument;
+    if (!landmark_kernel::valid(r.landmarks[i])) return Status::invalid_argument;
   }
   return Status::ok;
 }

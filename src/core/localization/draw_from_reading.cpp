@@ -4,8 +4,7 @@
 #include <cstdint>
 
 #include "core/numerics/fine_trig.hpp"
-#include "landmark_kernel.hpp"
-#include "likelihood_kernel.hpp"
+#include "draw_kernel.hpp"
 #include "line_kernel.hpp"
 #include "turf/localization.hpp"
 #include "turf/tables.hpp"
@@ -24,13 +23,12 @@ mm_q4 along(mm_q4 a, mm_q4 b, std::uint32_t t) noexcept {
 
 }  // namespace
 
-Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rng, Pose* out) noexcept {
-  std::int32_t first = 0, count = 0;
-  if (rng == nullptr || out == nullptr || reading.lambda < 0 || attempts < 1 || attempts > kMaxDrawAttempts ||
-      !line_kernel::candidates(reading.kind, &first, &count)) {
-    return Status::invalid_argument;
-  }
-  const likelihood::LineSigma sigma = likelihood::line_sigma_at(reading.lambda);
+namespace draw_kernel {
+
+Status draw_line(const LineDraw& draw, std::int32_t attempts, Rng* rng, Pose* out) noexcept {
+  const LineReading& reading = draw.reading;
+  const likelihood::LineSigma& sigma = draw.sigma;
+  const std::int32_t first = draw.first, count = draw.count;
   for (std::int32_t a = 0; a < attempts; ++a) {
     // The draws, in this order: the line, the point on it, the side (painted
     // lines only), the noise of lambda, the noise of zeta.
@@ -57,16 +55,9 @@ Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rn
   return Status::out_of_range;
 }
 
-Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& params, std::int32_t attempts,
-                          Rng* rng, Pose* out) noexcept {
-  landmark_kernel::LandmarkContext c{};
-  if (rng == nullptr || out == nullptr || attempts < 1 || attempts > kMaxDrawAttempts ||
-      check_filter_params(params) != Status::ok ||
-      !landmark_kernel::make_context(reading, params, &c)) {
-    return Status::invalid_argument;
-  }
-  const std::int64_t sigma_d = landmark_kernel::distance_sd(c, static_cast<std::uint32_t>(reading.distance));
-  const std::int64_t sigma_b = angle_from_deg_q16(params.landmark_bearing_sd_deg_q16).bam;
+Status draw_landmark(const LandmarkDraw& draw, std::int32_t attempts, Rng* rng, Pose* out) noexcept {
+  const landmark_kernel::LandmarkContext& c = draw.context;
+  const std::int64_t sigma_d = draw.sigma_distance, sigma_b = draw.sigma_bearing;
   for (std::int32_t a = 0; a < attempts; ++a) {
     // The draws: the direction from the landmark, the noise of the distance,
     // of the bearing. Every landmark stands beyond a touch line: the
@@ -74,10 +65,10 @@ Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& pa
     // half is never inside it).
     const Angle toward_field = c.y > 0 ? -kAngleQuarterTurn : kAngleQuarterTurn;
     const Angle from_landmark = toward_field - kAngleQuarterTurn + Angle{rng_next(rng) >> 1};
-    std::int64_t d = reading.distance + scaled(gauss_q12(rng), sigma_d);
+    std::int64_t d = c.distance + scaled(gauss_q12(rng), sigma_d);
     if (d < 0) d = 0;
     if (d > kPoseLimit) d = kPoseLimit;
-    const Angle bearing = reading.bearing + Angle{static_cast<std::uint32_t>(scaled(gauss_q12(rng), sigma_b))};
+    const Angle bearing = c.bearing + Angle{static_cast<std::uint32_t>(scaled(gauss_q12(rng), sigma_b))};
     const SinCos sc = fine_trig::sincos(from_landmark);
     const auto x = static_cast<mm_q4>(c.x + round_shift(d * sc.cos, kQ30Shift));
     const auto y = static_cast<mm_q4>(c.y + round_shift(d * sc.sin, kQ30Shift));
@@ -87,6 +78,27 @@ Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& pa
     return Status::ok;
   }
   return Status::out_of_range;
+}
+
+}  // namespace draw_kernel
+
+Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rng, Pose* out) noexcept {
+  draw_kernel::LineDraw draw{};
+  if (rng == nullptr || out == nullptr || attempts < 1 || attempts > kMaxDrawAttempts ||
+      !draw_kernel::prepare_line(reading, &draw)) {
+    return Status::invalid_argument;
+  }
+  return draw_kernel::draw_line(draw, attempts, rng, out);
+}
+
+Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& params, std::int32_t attempts,
+                          Rng* rng, Pose* out) noexcept {
+  draw_kernel::LandmarkDraw draw{};
+  if (rng == nullptr || out == nullptr || attempts < 1 || attempts > kMaxDrawAttempts ||
+      !draw_kernel::prepare_landmark(reading, params, &draw)) {
+    return Status::invalid_argument;
+  }
+  return draw_kernel::draw_landmark(draw, attempts, rng, out);
 }
 
 }  // namespace turf

@@ -2,6 +2,7 @@
 // many samples a reading re-places, and those samples drawn from it.
 #include <cstdint>
 
+#include "draw_kernel.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "weight_update.hpp"
@@ -31,6 +32,8 @@ std::int32_t samples_to_replace(const WeighResult& w, ResetRule rule, const Filt
 // field keeps its sample.
 template <typename Draw>
 Status replace_spread(std::int32_t n, Draw draw, ParticleFilter* f, std::int32_t* out_replaced) noexcept {
+  if (out_replaced != nullptr) *out_replaced = 0;
+  if (n == 0) return Status::ok;  // the usual case (ResetRule::never): no pass over the weights
   const std::uint64_t total = weight_update::weight_sum(*f);  // < 400 * 2^32
   std::uint32_t mean_weight = kWeightTotal / kParticleCount;
   if (total != 0) udiv64_32(total, kParticleCount, &mean_weight, nullptr);
@@ -57,26 +60,23 @@ Status reset_from_line(const LineReading& reading, const WeighResult& weigh, Par
   if (filter == nullptr || reading.lambda < 0 || check_filter_params(filter->params) != Status::ok) {
     return Status::invalid_argument;
   }
-  Pose probe{};
-  Rng scratch = filter->rng;  // validate the reading without using the generator
-  if (draw_from_line(reading, 1, &scratch, &probe) == Status::invalid_argument) return Status::invalid_argument;
+  draw_kernel::LineDraw draw{};  // the candidates and sigmas once, not once a sample
+  if (!draw_kernel::prepare_line(reading, &draw)) return Status::invalid_argument;
   const std::int32_t attempts = filter->params.draw_attempts;
   return replace_spread(samples_to_replace(weigh, filter->params.line_reset, filter->params),
-                       [&](Pose* p) { return draw_from_line(reading, attempts, &filter->rng, p); }, filter, out_replaced);
+                       [&](Pose* p) { return draw_kernel::draw_line(draw, attempts, &filter->rng, p); }, filter,
+                       out_replaced);
 }
 
 Status reset_from_landmark(const LandmarkReading& reading, const WeighResult& weigh, ParticleFilter* filter,
                            std::int32_t* out_replaced) noexcept {
   if (filter == nullptr || check_filter_params(filter->params) != Status::ok) return Status::invalid_argument;
-  Pose probe{};
-  Rng scratch = filter->rng;
-  if (draw_from_landmark(reading, filter->params, 1, &scratch, &probe) == Status::invalid_argument) {
-    return Status::invalid_argument;
-  }
+  draw_kernel::LandmarkDraw draw{};
+  if (!draw_kernel::prepare_landmark(reading, filter->params, &draw)) return Status::invalid_argument;
   const std::int32_t attempts = filter->params.draw_attempts;
   return replace_spread(samples_to_replace(weigh, filter->params.reset, filter->params),
-                       [&](Pose* p) { return draw_from_landmark(reading, filter->params, attempts, &filter->rng, p); },
-                       filter, out_replaced);
+                       [&](Pose* p) { return draw_kernel::draw_landmark(draw, attempts, &filter->rng, p); }, filter,
+                       out_replaced);
 }
 
 }  // namespace turf

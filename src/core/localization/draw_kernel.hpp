@@ -1,0 +1,53 @@
+// Internal: the samples drawn from a reading (draw_from_reading.cpp) in two
+// parts, so that a reset that draws up to 400 of them works out what depends
+// only on the reading once: the candidates and eq. 4.3.12-4.3.13's sigmas of a
+// wall/line reading, the context and sigmas of a landmark reading.
+#ifndef TURF_CORE_DRAW_KERNEL_HPP
+#define TURF_CORE_DRAW_KERNEL_HPP
+
+#include <cstdint>
+
+#include "landmark_kernel.hpp"
+#include "likelihood_kernel.hpp"
+#include "line_kernel.hpp"
+#include "turf/localization.hpp"
+
+namespace turf {
+namespace draw_kernel {
+
+struct LineDraw {
+  LineReading reading;
+  std::int32_t first, count;  // the candidate lines of the reading's kind
+  likelihood::LineSigma sigma;
+};
+// False for a reading draw_from_line refuses (a negative lambda, a kind with no name).
+inline bool prepare_line(const LineReading& reading, LineDraw* out) noexcept {
+  if (reading.lambda < 0 || !line_kernel::candidates(reading.kind, &out->first, &out->count)) return false;
+  out->reading = reading;
+  out->sigma = likelihood::line_sigma_at(reading.lambda);
+  return true;
+}
+// draw_from_line's draws; attempts in 1 .. kMaxDrawAttempts.
+Status draw_line(const LineDraw& draw, std::int32_t attempts, Rng* rng, Pose* out) noexcept;
+
+struct LandmarkDraw {
+  landmark_kernel::LandmarkContext context;
+  std::int64_t sigma_distance;  // mm_q4, at the read distance
+  std::int64_t sigma_bearing;   // binary angle units
+};
+// False for a reading or parameters draw_from_landmark refuses.
+inline bool prepare_landmark(const LandmarkReading& reading, const FilterParams& params, LandmarkDraw* out) noexcept {
+  if (check_filter_params(params) != Status::ok || !landmark_kernel::make_context(reading, params, &out->context)) {
+    return false;
+  }
+  out->sigma_distance = landmark_kernel::distance_sd(out->context, static_cast<std::uint32_t>(reading.distance));
+  out->sigma_bearing = angle_from_deg_q16(params.landmark_bearing_sd_deg_q16).bam;
+  return true;
+}
+// draw_from_landmark's draws; attempts in 1 .. kMaxDrawAttempts.
+Status draw_landmark(const LandmarkDraw& draw, std::int32_t attempts, Rng* rng, Pose* out) noexcept;
+
+}  // namespace draw_kernel
+}  // namespace turf
+
+#endif  // TURF_CORE_DRAW_KERNEL_HPP
