@@ -3,6 +3,8 @@
 // many a reading re-places.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -63,6 +65,48 @@ TEST(Localization, DrawsFromALandmarkReadingReproduceIt) {
     EXPECT_NEAR(deg_of(seen.bearing - r.bearing), 0, 3.49 * 5 + 0.01);
   }
   EXPECT_GE(drawn, 198);
+}
+
+// The landmark draws run over the half circle towards the field less the ends
+// no drawn distance can put inside it: every direction where a distance
+// within 1 sd of the read one lands inside the field is drawn (to within 2
+// deg: near the extremes only the extreme distances land), for every
+// landmark (the mirrored arcs; a cut at the wrong end would take 13 deg or
+// more) at a near and a far distance.
+TEST(Localization, LandmarkDrawsCoverEveryDirectionThatReachesTheField) {
+  for (int k = 0; k < kLandmarkCount; ++k) {
+    const double lx = kLandmarks[k].x / 65536.0, ly = kLandmarks[k].y / 65536.0;
+    const double toward = ly > 0 ? -90.0 : 90.0;  // the half circle's middle
+    const auto relative = [toward](double deg) { return std::remainder(deg - toward, 360.0); };
+    for (const double d : {700.0, 1800.0}) {
+      const double sd = 0.05 * d;  // kDefaultFilterParams: 5 % (above the 20 mm floor)
+      double lo = 90, hi = -90;  // the directions (from the middle) where d +- 1 sd reaches the field
+      for (double rel = -90; rel <= 90; rel += 0.25) {
+        const double phi = (toward + rel) * kPi / 180;
+        for (double r = d - sd; r <= d + sd; r += sd / 8) {
+          if (inside_field(q4(lx + r * std::cos(phi)), q4(ly + r * std::sin(phi)))) {
+            lo = std::min(lo, rel), hi = std::max(hi, rel);
+          }
+        }
+      }
+      ASSERT_LT(lo, hi) << "landmark " << k << " at " << d;
+      Rng rng{};
+      rng_seed(static_cast<std::uint32_t>(100 + k), &rng);
+      double seen_lo = 90, seen_hi = -90;
+      for (int i = 0; i < 6000; ++i) {
+        Pose p{};
+        if (draw_from_landmark(LandmarkReading{k, q4(d), angle_of(0)}, kDefaultFilterParams, kMaxDrawAttempts, &rng,
+                               &p) != Status::ok) {
+          continue;
+        }
+        ASSERT_TRUE(inside_field(p.x, p.y));
+        const double rel = relative(std::atan2(mm_of(p.y) - ly, mm_of(p.x) - lx) * 180 / kPi);
+        seen_lo = std::min(seen_lo, rel), seen_hi = std::max(seen_hi, rel);
+      }
+      EXPECT_LE(seen_lo, lo + 2) << "landmark " << k << " at " << d << " mm";
+      EXPECT_GE(seen_hi, hi - 2) << "landmark " << k << " at " << d << " mm";
+    }
+  }
 }
 
 TEST(Localization, ResetRulesReplaceTheDocumentedCounts) {

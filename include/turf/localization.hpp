@@ -328,7 +328,8 @@ Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rn
 
 // One pose consistent with a landmark reading: on the circle of the read
 // distance (with its noise) around the landmark, at an angle uniform over the
-// half circle towards the field (the landmarks stand beyond the touch lines),
+// half circle towards the field (the landmarks stand beyond the touch lines)
+// less the ends no drawn distance can put inside it (docs/localization.md),
 // heading so that the bearing (with its noise) is read. Statuses as draw_from_line.
 Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& params, std::int32_t attempts,
                           Rng* rng, Pose* out) noexcept;

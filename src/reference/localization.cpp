@@ -264,10 +264,26 @@ bool draw_from_line(const LineReadingD& r, int attempts, Rng* rng, PoseD* out) {
 bool draw_from_landmark(const LandmarkReadingD& r, const FilterParams& params, int attempts, Rng* rng, PoseD* out) {
   const Landmark& l = kLandmarks[r.landmark];
   const double sd = landmark_sd(r.distance, params), sb = params.landmark_bearing_sd_deg_q16 / kQ16;
+  // The half circle towards the field less the ends that a distance within 4
+  // sds cannot put inside it (localization.hpp's draw_kernel::landmark_arc),
+  // in the frame mirrored so that the landmark is at x >= 0, y > 0: -180 .. 0
+  // deg less acos(m / r_min) at an end m from the landmark. sigma_d on the
+  // core's grid here (rounded to 1/16 mm, landmark_kernel::distance_sd): near
+  // a cut's end the arc moves fast with the distance.
+  const double sd_grid = std::max(std::floor((r.distance * 16 * params.landmark_distance_sd + 32768) / 65536),
+                                  static_cast<double>(params.landmark_distance_sd_min)) / 16;
+  const double r_min = std::min(r.distance - 4 * sd_grid, kPoseLimitMm), lx = std::fabs(l.x / kQ16);
+  const double to_end[2] = {1400.0 + lx, 1400.0 - lx};
+  double cut[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    if (to_end[k] < r_min) cut[k] = deg(std::acos(to_end[k] / r_min));
+  }
+  double start = -180.0 + cut[0];
+  const double span = 180.0 - cut[0] - cut[1];
+  if (l.x < 0) start = 180.0 - start - span;
+  if (l.y < 0) start = -start - span;
   for (int a = 0; a < attempts; ++a) {
-    // Uniform over the half circle towards the field (every landmark stands beyond a touch line).
-    const double toward_field = l.y > 0 ? -90.0 : 90.0;
-    const double from_landmark = toward_field - 90.0 + std::floor(rng_next(rng) / 2.0) * kDegPerBam;
+    const double from_landmark = start + rng_next(rng) / kTwo32 * span;
     const double d = clamp(r.distance + gauss(rng) * sd, 0.0, kPoseLimitMm);
     const double bearing = r.bearing + gauss(rng) * sb;
     const double x = l.x / kQ16 + d * std::cos(rad(from_landmark)), y = l.y / kQ16 + d * std::sin(rad(from_landmark));

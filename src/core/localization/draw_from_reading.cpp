@@ -55,16 +55,51 @@ Status draw_line(const LineDraw& draw, std::int32_t attempts, Rng* rng, Pose* ou
   return Status::out_of_range;
 }
 
+void landmark_arc(const landmark_kernel::LandmarkContext& c, std::int64_t sigma_d, LandmarkDraw* out) noexcept {
+  // In the frame mirrored so that the landmark is at x >= 0, y > 0 (every
+  // landmark stands beyond a touch line), the half circle towards the field is
+  // -180 .. 0 deg. A point at r in direction phi is inside x <= 1400 only if
+  // cos phi <= m / r <= m / r_min (m: the landmark's distance from that end of
+  // the field), so |phi| >= acos(m / r_min) when m < r_min; likewise for x >=
+  // -1400 at the other end. The arc between the two bounds holds every point
+  // a draw can put inside the field, so drawing in it and dropping what falls
+  // outside gives the half circle's samples with fewer attempts (the corner
+  // landmarks lose about half of it). A draw's distance is within 3.5 sds of
+  // the read one (gauss_q12); r_min takes 4.
+  const std::int64_t near = c.distance - 4 * sigma_d;  // no nearer than kPoseLimit: the field is far nearer
+  const std::int64_t r_min = near < kPoseLimit ? near : kPoseLimit;
+  const std::int32_t lx = c.x < 0 ? -c.x : c.x;
+  const std::int32_t to_end[2] = {1400 * kMmOne + lx, 1400 * kMmOne - lx};  // the low end (x = -1400), the high
+  std::uint32_t cut[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    if (to_end[k] >= r_min) continue;  // no bound from that end
+    // acos(m / r) is the angle whose sides are m and sqrt((r - m)(r + m)), the latter in 1/16 of m's
+    // units (r <= kPoseLimit < 2^22: below 2^26) so that its root's truncation moves the angle by less
+    // than 1e-4 deg.
+    const auto r = static_cast<std::uint32_t>(r_min), m = static_cast<std::uint32_t>(to_end[k]);
+    const std::uint64_t rest = std::uint64_t{r - m} * (r + m);
+    Angle a{};
+    (void)atan2_angle(static_cast<std::int32_t>(isqrt64(rest << 8)), to_end[k] * 16, &a);
+    cut[k] = a.bam;
+  }
+  Angle start = kAngleHalfTurn + Angle{cut[0]};  // -180 deg + the low end's cut
+  const std::uint32_t span = kAngleHalfTurn.bam - cut[0] - cut[1];  // each cut < 90 deg
+  // Back to the field: mirroring x maps phi to 180 deg - phi, mirroring y to -phi (each reverses the arc).
+  if (c.x < 0) start = kAngleHalfTurn - start - Angle{span};
+  if (c.y < 0) start = Angle{0} - start - Angle{span};
+  out->arc_start = start;
+  out->arc_span = span;
+}
+
 Status draw_landmark(const LandmarkDraw& draw, std::int32_t attempts, Rng* rng, Pose* out) noexcept {
   const landmark_kernel::LandmarkContext& c = draw.context;
   const std::int64_t sigma_d = draw.sigma_distance, sigma_b = draw.sigma_bearing;
   for (std::int32_t a = 0; a < attempts; ++a) {
-    // The draws: the direction from the landmark, the noise of the distance,
-    // of the bearing. Every landmark stands beyond a touch line: the
-    // direction is uniform over the half circle towards the field (the other
-    // half is never inside it).
-    const Angle toward_field = c.y > 0 ? -kAngleQuarterTurn : kAngleQuarterTurn;
-    const Angle from_landmark = toward_field - kAngleQuarterTurn + Angle{rng_next(rng) >> 1};
+    // The draws: the direction from the landmark (uniform over the arc that
+    // can reach the field, landmark_arc), the noise of the distance, of the
+    // bearing.
+    const auto along = static_cast<std::uint32_t>((std::uint64_t{rng_next(rng)} * draw.arc_span) >> 32);
+    const Angle from_landmark = draw.arc_start + Angle{along};
     std::int64_t d = c.distance + scaled(gauss_q12(rng), sigma_d);
     if (d < 0) d = 0;
     if (d > kPoseLimit) d = kPoseLimit;
@@ -93,7 +128,7 @@ Status draw_from_line(const LineReading& reading, std::int32_t attempts, Rng* rn
 
 Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& params, std::int32_t attempts,
                           Rng* rng, Pose* out) noexcept {
-  draw_kernel::LandmarkDraw draw{};
+  draw_kernel::LandmarkDraw draw;  // filled by prepare_landmark (no zero-fill: no memset in the core)
   if (rng == nullptr || out == nullptr || attempts < 1 || attempts > kMaxDrawAttempts ||
       !draw_kernel::prepare_landmark(reading, params, &draw)) {
     return Status::invalid_argument;

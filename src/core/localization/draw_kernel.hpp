@@ -34,7 +34,14 @@ struct LandmarkDraw {
   landmark_kernel::LandmarkContext context;
   std::int64_t sigma_distance;  // mm_q4, at the read distance
   std::int64_t sigma_bearing;   // binary angle units
+  // The directions from the landmark a sample is drawn in: arc_start + [0,
+  // arc_span), the half circle towards the field less the ends that a distance
+  // within 4 sds of the read one cannot put inside the field (landmark_arc).
+  Angle arc_start;
+  std::uint32_t arc_span;
 };
+// The arc of LandmarkDraw for a context and sigma_d (draw_from_reading.cpp).
+void landmark_arc(const landmark_kernel::LandmarkContext& c, std::int64_t sigma_d, LandmarkDraw* out) noexcept;
 // False for a reading or parameters draw_from_landmark refuses.
 inline bool prepare_landmark(const LandmarkReading& reading, const FilterParams& params, LandmarkDraw* out) noexcept {
   if (check_filter_params(params) != Status::ok || !landmark_kernel::make_context(reading, params, &out->context)) {
@@ -42,6 +49,7 @@ inline bool prepare_landmark(const LandmarkReading& reading, const FilterParams&
   }
   out->sigma_distance = landmark_kernel::distance_sd(out->context, static_cast<std::uint32_t>(reading.distance));
   out->sigma_bearing = angle_from_deg_q16(params.landmark_bearing_sd_deg_q16).bam;
+  landmark_arc(out->context, out->sigma_distance, out);
   return true;
 }
 // draw_from_landmark's draws; attempts in 1 .. kMaxDrawAttempts.

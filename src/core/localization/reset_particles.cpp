@@ -27,23 +27,31 @@ std::int32_t samples_to_replace(const WeighResult& w, ResetRule rule, const Filt
   return kParticleCount - static_cast<std::int32_t>(kept);
 }
 
+// What a reset draws from: one of the two readings' prepared draws.
+struct Draws {
+  const draw_kernel::LineDraw* line;  // or, when null, the landmark's
+  const draw_kernel::LandmarkDraw* landmark;
+};
+
 // Draw `n` samples into the slots (s + floor(k N / n)) mod N from a random
 // s, each with the mean weight; a slot whose every draw fell outside the
-// field keeps its sample.
-template <typename Draw>
-Status replace_spread(std::int32_t n, Draw draw, ParticleFilter* f, std::int32_t* out_replaced) noexcept {
+// field keeps its sample. One copy for both kinds of reading (code room).
+Status replace_spread(std::int32_t n, const Draws& draws, ParticleFilter* f, std::int32_t* out_replaced) noexcept {
   if (out_replaced != nullptr) *out_replaced = 0;
   if (n == 0) return Status::ok;  // the usual case (ResetRule::never): no pass over the weights
   const std::uint64_t total = weight_update::weight_sum(*f);  // < 400 * 2^32
   std::uint32_t mean_weight = kWeightTotal / kParticleCount;
   if (total != 0) udiv64_32(total, kParticleCount, &mean_weight, nullptr);
   const std::uint32_t start = n > 0 ? rng_below(&f->rng, kParticleCount) : 0;
+  const std::int32_t attempts = f->params.draw_attempts;
   std::int32_t replaced = 0;
   for (std::int32_t k = 0; k < n; ++k) {
     // floor(k N / n) < N grows with k: n distinct slots.
     const std::uint32_t slot = (start + static_cast<std::uint32_t>(k * kParticleCount / n)) % kParticleCount;
     Pose pose{};
-    if (draw(&pose) != Status::ok) continue;
+    const Status drawn = draws.line != nullptr ? draw_kernel::draw_line(*draws.line, attempts, &f->rng, &pose)
+                                               : draw_kernel::draw_landmark(*draws.landmark, attempts, &f->rng, &pose);
+    if (drawn != Status::ok) continue;
     f->particles[slot].pose = pose;
     f->particles[slot].weight = mean_weight;
     ++replaced;
@@ -62,21 +70,17 @@ Status reset_from_line(const LineReading& reading, const WeighResult& weigh, Par
   }
   draw_kernel::LineDraw draw{};  // the candidates and sigmas once, not once a sample
   if (!draw_kernel::prepare_line(reading, &draw)) return Status::invalid_argument;
-  const std::int32_t attempts = filter->params.draw_attempts;
-  return replace_spread(samples_to_replace(weigh, filter->params.line_reset, filter->params),
-                       [&](Pose* p) { return draw_kernel::draw_line(draw, attempts, &filter->rng, p); }, filter,
-                       out_replaced);
+  return replace_spread(samples_to_replace(weigh, filter->params.line_reset, filter->params), Draws{&draw, nullptr},
+                       filter, out_replaced);
 }
 
 Status reset_from_landmark(const LandmarkReading& reading, const WeighResult& weigh, ParticleFilter* filter,
                            std::int32_t* out_replaced) noexcept {
   if (filter == nullptr || check_filter_params(filter->params) != Status::ok) return Status::invalid_argument;
-  draw_kernel::LandmarkDraw draw{};
+  draw_kernel::LandmarkDraw draw;  // filled by prepare_landmark (no zero-fill: no memset in the core)
   if (!draw_kernel::prepare_landmark(reading, filter->params, &draw)) return Status::invalid_argument;
-  const std::int32_t attempts = filter->params.draw_attempts;
-  return replace_spread(samples_to_replace(weigh, filter->params.reset, filter->params),
-                       [&](Pose* p) { return draw_kernel::draw_landmark(draw, attempts, &filter->rng, p); }, filter,
-                       out_replaced);
+  return replace_spread(samples_to_replace(weigh, filter->params.reset, filter->params), Draws{nullptr, &draw},
+                       filter, out_replaced);
 }
 
 }  // namespace turf
