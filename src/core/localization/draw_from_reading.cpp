@@ -66,7 +66,7 @@ void landmark_arc(const landmark_kernel::LandmarkContext& c, std::int64_t sigma_
   // outside gives the half circle's samples with fewer attempts (the corner
   // landmarks lose about half of it). A draw's distance is within 3.5 sds of
   // the read one (gauss_q12); r_min takes 4.
-  const std::int64_t near = c.distance - 4 * sigma_d;  // no nearer than kPoseLimit: the field is far nearer
+  const std::int64_t near = c.distance - 4 * sigma_d;  // capped at kPoseLimit (the field is far nearer)
   const std::int64_t r_min = near < kPoseLimit ? near : kPoseLimit;
   const std::int32_t lx = c.x < 0 ? -c.x : c.x;
   const std::int32_t to_end[2] = {1400 * kMmOne + lx, 1400 * kMmOne - lx};  // the low end (x = -1400), the high
