@@ -29,6 +29,8 @@ struct FieldLine {
 // centre.
 constexpr int kFieldLineCount = 11;
 extern const FieldLine kFieldLines[kFieldLineCount];
+// Those bounds in whole mm (inside_field, and the landmark draws' arc).
+constexpr std::int32_t kFieldHalfLengthMm = 1400, kFieldHalfWidthMm = 900, kFieldCornerMm = 2000;
 constexpr mm_q16 kPaintedLineWidth = 25 * (1 << kMm16Shift);
 
 // The six landmarks: cylinders of two colours, pink and one of sky blue,

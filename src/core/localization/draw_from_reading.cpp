@@ -6,6 +6,7 @@
 #include "core/numerics/fine_trig.hpp"
 #include "draw_kernel.hpp"
 #include "line_kernel.hpp"
+#include "turf/field.hpp"
 #include "turf/localization.hpp"
 #include "turf/tables.hpp"
 
@@ -69,7 +70,8 @@ void landmark_arc(const landmark_kernel::LandmarkContext& c, std::int64_t sigma_
   const std::int64_t near = c.distance - 4 * sigma_d;  // capped at kPoseLimit (the field is far nearer)
   const std::int64_t r_min = near < kPoseLimit ? near : kPoseLimit;
   const std::int32_t lx = c.x < 0 ? -c.x : c.x;
-  const std::int32_t to_end[2] = {1400 * kMmOne + lx, 1400 * kMmOne - lx};  // the low end (x = -1400), the high
+  constexpr std::int32_t kEnd = kFieldHalfLengthMm * kMmOne;  // inside_field's |x| bound
+  const std::int32_t to_end[2] = {kEnd + lx, kEnd - lx};  // the low end (x = -1400), the high
   std::uint32_t cut[2] = {0, 0};
   for (int k = 0; k < 2; ++k) {
     if (to_end[k] >= r_min) continue;  // no bound from that end
@@ -130,7 +132,7 @@ Status draw_from_landmark(const LandmarkReading& reading, const FilterParams& pa
                           Rng* rng, Pose* out) noexcept {
   draw_kernel::LandmarkDraw draw;  // filled by prepare_landmark (no zero-fill: no memset in the core)
   if (rng == nullptr || out == nullptr || attempts < 1 || attempts > kMaxDrawAttempts ||
-      !draw_kernel::prepare_landmark(reading, params, &draw)) {
+      check_filter_params(params) != Status::ok || !draw_kernel::prepare_landmark(reading, params, &draw)) {
     return Status::invalid_argument;
   }
   return draw_kernel::draw_landmark(draw, attempts, rng, out);

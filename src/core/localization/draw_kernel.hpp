@@ -42,11 +42,9 @@ struct LandmarkDraw {
 };
 // The arc of LandmarkDraw for a context and sigma_d (draw_from_reading.cpp).
 void landmark_arc(const landmark_kernel::LandmarkContext& c, std::int64_t sigma_d, LandmarkDraw* out) noexcept;
-// False for a reading or parameters draw_from_landmark refuses.
+// False for a reading draw_from_landmark refuses; params already checked (check_filter_params).
 inline bool prepare_landmark(const LandmarkReading& reading, const FilterParams& params, LandmarkDraw* out) noexcept {
-  if (check_filter_params(params) != Status::ok || !landmark_kernel::make_context(reading, params, &out->context)) {
-    return false;
-  }
+  if (!landmark_kernel::make_context(reading, params, &out->context)) return false;
   out->sigma_distance = landmark_kernel::distance_sd(out->context, static_cast<std::uint32_t>(reading.distance));
   out->sigma_bearing = angle_from_deg_q16(params.landmark_bearing_sd_deg_q16).bam;
   landmark_arc(out->context, out->sigma_distance, out);
