@@ -1,6 +1,6 @@
 // Sensor Resetting Localization against its double reference: step_spread
 // equal to the documented rounding of the formula, predict equal to eq. 4.3.5
-// in double rounded to 1/16 mm (the overview of the differential tests is in
+// in double on the documented grid (the overview of the differential tests is in
 // test_localization_differential.cpp).
 #include <gtest/gtest.h>
 
@@ -79,12 +79,12 @@ TEST(LocalizationDifferential, StepSpreadIsTheRoundedFormula) {
   EXPECT_LE(worst_r, 1.0);
 }
 
-TEST(LocalizationDifferential, PredictIsEq435RoundedToTheGrid) {
+TEST(LocalizationDifferential, PredictIsEq435OnTheDocumentedGrid) {
   Fixture fx;
   Rng r{};
   rng_seed(202, &r);
-  long poses = 0, ties = 0;
-  double worst = 0, worst_tie_eps = 0;
+  long poses = 0;
+  double worst_libm = 0, worst_libm_bound = -1e9;  // the largest off - bound (<= 0)
   for (int step = 0; step < 120 / kStride; ++step) {
     const int v = step % 3;
     if (step % 10 == 0) {
@@ -95,41 +95,32 @@ TEST(LocalizationDifferential, PredictIsEq435RoundedToTheGrid) {
     const StepSpread spread = step_spread(o, fx.filter->params);
     std::vector<Pose> before;
     for (const Particle& p : fx.filter->particles) before.push_back(p.pose);
-    Rng draws = fx.filter->rng;  // predict's deviates: n_x, n_y, n_theta a particle
+    Rng draws = fx.filter->rng;  // predict's deviates: one step_noise a particle
     ASSERT_EQ(predict(o, fx.filter.get()), Status::ok);
     for (int i = 0; i < kParticleCount; ++i) {
-      StepNoise n{};
-      n.n_x = gauss_q12(&draws);
-      n.n_y = gauss_q12(&draws);
-      n.n_theta = gauss_q12(&draws);
+      const StepNoise n = step_noise(&draws);
       const ref::OdometryD noisy = ref::noisy_odometry(o, n, spread);
-      const ref::PoseD e = ref::move(ref::from_core(before[static_cast<std::size_t>(i)]), noisy);
+      const ref::PoseD start = ref::from_core(before[static_cast<std::size_t>(i)]);
+      const ref::PoseD e = ref::move_on_grid(start, noisy);
       const Pose& got = fx.filter->particles[i].pose;
-      // The core's sin and cos are within 1.2e-6 (+ 1/2 q30 unit) of libm's: the
-      // sum before rounding within that times |dx'| + |dy'| (q4).
-      const double eps = (std::fabs(noisy.dx) + std::fabs(noisy.dy)) * 16 * 1.25e-6 + 1e-9;
-      for (int c = 0; c < 2; ++c) {
-        const double exact = 16 * (c == 0 ? e.x : e.y);
-        const mm_q4 core = c == 0 ? got.x : got.y;
-        const double frac = exact - std::floor(exact);
-        worst = std::max(worst, std::fabs(core - exact));
-        if (std::fabs(frac - 0.5) < eps) {
-          ++ties;
-          worst_tie_eps = std::max(worst_tie_eps, eps);
-          ASSERT_LE(std::fabs(core - exact), 0.5 + eps) << "particle " << i;
-        } else {
-          ASSERT_EQ(core, std::floor(exact + 0.5)) << "particle " << i << " coordinate " << c << ": exact " << exact / 16;
-        }
-      }
+      ASSERT_EQ(got.x, 16 * e.x) << "particle " << i;
+      ASSERT_EQ(got.y, 16 * e.y) << "particle " << i;
       ASSERT_EQ(got.theta.bam, ref::bam_of(e.theta)) << "particle " << i;
+      // The grid against eq. 4.3.5 with libm: within 0.18 % of the step plus
+      // two halves of 1/16 mm (localization.hpp).
+      const ref::PoseD exact = ref::move(start, noisy);
+      const double step_mm = std::hypot(noisy.dx, noisy.dy);
+      const double off = std::hypot(got.x / 16.0 - exact.x, got.y / 16.0 - exact.y);
+      if (step_mm >= 100) worst_libm = std::max(worst_libm, off / step_mm);
+      worst_libm_bound = std::max(worst_libm_bound, off - (0.0018 * step_mm + 1.0 / 16));
+      ASSERT_LE(off, 0.0018 * step_mm + 1.0 / 16) << "particle " << i << ", a step of " << step_mm << " mm";
       ++poses;
     }
   }
-  std::printf("  predict: %ld poses equal to eq. 4.3.5 rounded to 1/16 mm (theta bit for bit), worst |core - exact| "
-              "%.4f q4; %ld coordinates (%.2f %%) within the trig error (<= %.4f q4) of a rounding tie\n",
-              poses, worst, ties, 50.0 * static_cast<double>(ties) / static_cast<double>(poses), worst_tie_eps);
+  std::printf("  predict: %ld poses equal to eq. 4.3.5 on the documented grid (x, y, theta bit for bit); against "
+              "libm's sin and cos worst %.5f of a step of 100 mm or more (bound 0.0018 of the step + 1/16 mm: its closest approach %.4f mm)\n",
+              poses, worst_libm, -worst_libm_bound);
   EXPECT_GT(poses, 40000 / kStride);
-  EXPECT_LE(ties, poses / 20);  // 2 coordinates a pose: < 2.5 % of them
 }
 
 }  // namespace

@@ -33,12 +33,33 @@ TEST(Localization, MoveParticleIsEq435MoveThenTurn) {
   p = move_particle(Pose{q4(0), q4(0), angle_of(-90)}, Odometry{q4(10), q4(80), Angle{0}}, zero, none);
   EXPECT_EQ(p.x, q4(-10));
   EXPECT_EQ(p.y, q4(-80));
-  // Any heading: the rotation to within one 1/16 mm.
+  // Any heading: the rotation within 0.18 % of the step (84.6 mm: 0.15 mm)
+  // and half a 1/16 mm (localization.hpp).
+  const double bound = 0.0018 * std::hypot(23.5, 81.25) + 1.0 / 32;
   for (double th = -179; th < 180; th += 7.3) {
     const double t = th * kPi / 180;
     p = move_particle(Pose{q4(-300), q4(250), angle_of(th)}, Odometry{q4(-23.5), q4(81.25), Angle{0}}, zero, none);
-    EXPECT_NEAR(mm_of(p.x), -300 + (-23.5) * std::sin(t) + 81.25 * std::cos(t), 1.0 / 16) << th;
-    EXPECT_NEAR(mm_of(p.y), 250 - (-23.5) * std::cos(t) + 81.25 * std::sin(t), 1.0 / 16) << th;
+    EXPECT_NEAR(mm_of(p.x), -300 + (-23.5) * std::sin(t) + 81.25 * std::cos(t), bound) << th;
+    EXPECT_NEAR(mm_of(p.y), 250 - (-23.5) * std::cos(t) + 81.25 * std::sin(t), bound) << th;
+  }
+}
+
+// The rotation's sine and cosine: for each of the 2,048 directions of the
+// grid (and an angle just short of the next one's tie), libm's rounded to
+// q12, as a 256 mm step forward and one to the right read them.
+TEST(Localization, MoveParticleTurnsByTheGridsSineAndCosine) {
+  const StepSpread none{0, 0};
+  const StepNoise zero{0, 0, 0};
+  for (std::uint32_t k = 0; k < 2048; ++k) {
+    const double s = std::round(4096 * std::sin(k * kPi / 1024)), c = std::round(4096 * std::cos(k * kPi / 1024));
+    for (const std::uint32_t bam : {k << 21, (k << 21) + (1u << 20) - 1, (k << 21) - (1u << 20)}) {
+      const Pose forward = move_particle(Pose{0, 0, Angle{bam}}, Odometry{0, 4096, Angle{0}}, zero, none);
+      ASSERT_EQ(forward.x, c) << "direction " << k << ", bam " << bam;
+      ASSERT_EQ(forward.y, s) << "direction " << k << ", bam " << bam;
+      const Pose right = move_particle(Pose{0, 0, Angle{bam}}, Odometry{4096, 0, Angle{0}}, zero, none);
+      ASSERT_EQ(right.x, s) << "direction " << k;
+      ASSERT_EQ(right.y, -c) << "direction " << k;
+    }
   }
 }
 
@@ -102,7 +123,10 @@ TEST(Localization, NoiseScalesBySpread) {
                                StepNoise{4096, -4096, 4096}, spread);
   EXPECT_EQ(p.x, q4(8));
   EXPECT_EQ(p.y, q4(72));
-  EXPECT_EQ(p.theta, angle_of(90) + angle_of(2));
+  // s_r to 2^-16 turn (localization.hpp): 2 deg within 0.003 deg.
+  const std::uint32_t sd_q16_turn = (spread.rotation_sd_bam + 32768u) >> 16;
+  EXPECT_EQ(p.theta, angle_of(90) + Angle{sd_q16_turn << 16});
+  EXPECT_NEAR((p.theta - angle_of(90)).bam / kBamPerDeg, 2.0, 0.003);
 }
 
 TEST(Localization, StepSpreadIsTenPercentAndTwoDegrees) {

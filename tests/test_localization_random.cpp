@@ -1,5 +1,5 @@
 // Sensor Resetting Localization (include/turf/localization.hpp): the
-// generator and its uniform and Gaussian draws.
+// generator and its uniform and Gaussian draws, and predict's gait noise.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,15 +48,16 @@ TEST(Localization, BelowIsInRangeAndRoughlyUniform) {
   EXPECT_EQ(rng_below(&r, 0), 0u);
 }
 
-TEST(Localization, GaussianHasTheTablesMoments) {
-  Rng r{};
-  rng_seed(11, &r);
+// The moments of 400,000 deviates from `draw` (q12, each within `bound`)
+// against the normal's, with the tables' variance 0.9991 (docs/localization.md).
+template <typename Draw>
+void expect_table_moments(Draw draw, q12 bound) {
   double sum = 0, sum2 = 0, sum4 = 0;
   int beyond1 = 0;
   constexpr int kDraws = 400000;
   for (int i = 0; i < kDraws; ++i) {
-    const q12 v = gauss_q12(&r);
-    ASSERT_LE(std::abs(v), kGaussQuantiles.q12[kGaussBins]);
+    const q12 v = draw();
+    ASSERT_LE(std::abs(v), bound);
     const double x = v / 4096.0;
     sum += x;
     sum2 += x * x;
@@ -65,9 +66,47 @@ TEST(Localization, GaussianHasTheTablesMoments) {
   }
   const double mean = sum / kDraws, var = sum2 / kDraws - mean * mean;
   EXPECT_NEAR(mean, 0.0, 0.006);   // 4 sd of the sample mean
-  EXPECT_NEAR(var, 0.9991, 0.009);  // the table's variance (docs/localization.md)
+  EXPECT_NEAR(var, 0.9991, 0.009);  // the table's variance
   EXPECT_NEAR(sum4 / kDraws, 3.0, 0.08);  // a normal's kurtosis: 3
   EXPECT_NEAR(static_cast<double>(beyond1) / kDraws, 0.3173, 0.003);
+}
+
+TEST(Localization, GaussianHasTheTablesMoments) {
+  Rng r{};
+  rng_seed(11, &r);
+  expect_table_moments([&r] { return gauss_q12(&r); }, kGaussQuantiles.q12[kGaussBins]);
+}
+
+// step_noise: one output a particle, its three 10-bit fields read as
+// localization.hpp says, each a deviate with the tables' moments.
+TEST(Localization, StepNoiseIsThreeBinMidpointsFromOneOutput) {
+  Rng a{}, b{};
+  rng_seed(12, &a);
+  rng_seed(12, &b);
+  const auto midpoint = [](std::uint32_t field) {
+    const std::uint32_t bin = field & 511u;
+    const q12 v = (kGaussQuantiles.q12[bin] + kGaussQuantiles.q12[bin + 1] + 1) / 2;
+    return (field >> 9 & 1u) != 0 ? -v : v;
+  };
+  for (int i = 0; i < 1000; ++i) {
+    const StepNoise n = step_noise(&a);
+    const std::uint32_t u = rng_next(&b);
+    ASSERT_EQ(n.n_x, midpoint(u >> 22 & 1023u));
+    ASSERT_EQ(n.n_y, midpoint(u >> 12 & 1023u));
+    ASSERT_EQ(n.n_theta, midpoint(u >> 2 & 1023u));
+  }
+  EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);  // one output each
+  const q12 top = (kGaussQuantiles.q12[kGaussBins - 1] + kGaussQuantiles.q12[kGaussBins] + 1) / 2;  // 3.29
+  for (int field = 0; field < 3; ++field) {
+    Rng r{};
+    rng_seed(13 + static_cast<std::uint32_t>(field), &r);
+    expect_table_moments(
+        [&r, field] {
+          const StepNoise n = step_noise(&r);
+          return field == 0 ? n.n_x : field == 1 ? n.n_y : n.n_theta;
+        },
+        top);
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // effective sample size says so), and the estimate of the cloud.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -89,6 +90,31 @@ TEST(Localization, EstimateAveragesHeadingsOnTheCircle) {
   EXPECT_NEAR(mm_of(e.sd_x), 100, 0.3);
   EXPECT_EQ(e.sd_y, 0);
   EXPECT_NEAR(e.sd_theta_deg_q16 / 65536.0, 1.0, 0.01);
+}
+
+// The circular mean on the grid (localization.hpp): a cloud of one heading
+// comes back within 0.1 deg of it, the worst just short of a grid tie
+// (0.088 deg away from its direction), and exactly on the grid's directions;
+// the spread of such a cloud is its distance from the mean.
+TEST(Localization, EstimateOfOneHeadingIsWithinTheGrid) {
+  Fixture fx;
+  ASSERT_EQ(init_uniform(1, kDefaultFilterParams, fx.filter.get()), Status::ok);
+  double worst = 0;
+  for (std::uint32_t k = 0; k < 2048; k += 7) {
+    for (const std::uint32_t bam : {k << 21, (k << 21) + (1u << 20) - 1, (k << 21) + 12345u}) {
+      for (Particle& p : fx.filter->particles) p.pose = Pose{0, 0, Angle{bam}};
+      PoseEstimate e{};
+      ASSERT_EQ(estimate_pose(*fx.filter, &e), Status::ok);
+      const double off = std::fabs(deg_of(e.mean.theta - Angle{bam}));
+      if (bam == k << 21) {
+        EXPECT_LE(off, 0.01) << "direction " << k;  // atan2 of the q12 vector
+      }
+      worst = std::max(worst, off);
+      EXPECT_NEAR(e.sd_theta_deg_q16 / 65536.0, off, 0.0056) << bam;  // its distance from the mean, in 2^-16 turn
+    }
+  }
+  EXPECT_LE(worst, 0.1);
+  EXPECT_GT(worst, 0.08);  // the grid's half step is reached: the bound is the grid's
 }
 
 }  // namespace

@@ -198,26 +198,36 @@ struct StepSpread {
 };
 StepSpread step_spread(const Odometry& odometry, const FilterParams& params) noexcept;
 
-// The gait noise of one particle's step, drawn by predict (standard normal
-// deviates, q12).
+// The gait noise of one particle's step (standard normal deviates, q12).
 struct StepNoise {
   q12 n_x, n_y, n_theta;
 };
 
+// Predict's gait noise for one particle, from one generator output: its
+// bits 22..31, 12..21 and 2..11 are n_x, n_y and n_theta, each a sign (the
+// field's top bit) and one of gauss_q12's 512 bins, read as the midpoint of
+// the bin's two quantiles (rounded half up): 1,024 values, variance 0.9991
+// as gauss_q12's, |value| <= 3.29 (docs/localization.md says why the motion
+// noise needs no finer deviate).
+StepNoise step_noise(Rng* rng) noexcept;
+
 // Eq. 4.3.5 read backwards, "move, then turn": with the noisy odometry
 //   dx' = dx + round(n_x s_t / 4096), dy' = dy + round(n_y s_t / 4096),
-//   dtheta' = dtheta + round(n_theta s_r / 4096),
-// x' = x + round(dx' sin theta + dy' cos theta), y' = y + round(-dx' cos
-// theta + dy' sin theta), theta' = theta + dtheta' (sin and cos of theta from
-// kSinTable, interpolated: docs/localization.md bounds the error), x' and y'
+//   dtheta' = dtheta + 16 n_theta round(s_r / 2^16) (s_r to 2^-16 turn),
+// x' = x + round((dx' s + dy' c) / 4096), y' = y + round((dy' s - dx' c) /
+// 4096), theta' = theta + dtheta', with s and c the sine and cosine of theta
+// rounded to the nearest of 2,048 directions a turn (ties up), in q12
+// (rounded to nearest from kSinTable): 32-bit products only, and an error of
+// at most 0.18 % of the step's length plus half a unit (docs/localization.md
+// argues it against the gait noise's 10 %). x' and y' are
 // clamped to +-kPoseLimit. Public so that a test and the reference can move
 // one particle with known noise. Any input is taken: a position beyond
 // kPoseLimit starts at it, the odometry is clamped to predict's +-1000 mm,
-// the deviates to +-3.5 sd (14336, gauss_q12's range), s_t to [0, 2^16).
+// the deviates to +-3.5 sd (14336), s_t to [0, 2^16).
 Pose move_particle(Pose pose, const Odometry& odometry, const StepNoise& noise, const StepSpread& spread) noexcept;
 
 // Every particle moved by `odometry` with noise from the filter's generator
-// (three gauss_q12 a particle, in the order n_x, n_y, n_theta).
+// (one step_noise a particle).
 Status predict(const Odometry& odometry, ParticleFilter* filter) noexcept;
 
 // ------------------------------------------------------------------ weigh
@@ -353,9 +363,11 @@ Status reset_from_landmark(const LandmarkReading& reading, const WeighResult& we
 // ------------------------------------------------------------------ estimate
 
 // The weighted mean position, the circular mean heading (atan2 of the
-// weighted sums of cos and sin), and the weighted standard deviations (of x,
-// of y, and of theta's differences from its mean, wrapped). The thesis's
-// stop rule reads mean x + sd x.
+// weighted sums of cos and sin, taken on move_particle's grid: each heading
+// at the nearest of 2,048 directions, q12, so the mean is within 0.1 deg of
+// the exact one), and the weighted standard deviations (of x, of y, and of
+// theta's differences from its mean, wrapped). The thesis's stop rule reads
+// mean x + sd x.
 struct PoseEstimate {
   Pose mean;
   mm_q4 sd_x, sd_y;

@@ -62,8 +62,9 @@ SpreadD step_spread(const Odometry& o, const FilterParams& p) {
 OdometryD noisy_odometry(const Odometry& o, const StepNoise& n, const StepSpread& s) {
   // Each product is below 2^47: exact.
   const double t = s.translation_sd, r = s.rotation_sd_bam;
+  const double r_q16_turn = round_half_up(r / 65536.0);
   return OdometryD{(o.dx + round_half_up(n.n_x * t / 4096.0)) / kQ4, (o.dy + round_half_up(n.n_y * t / 4096.0)) / kQ4,
-                   deg_of(o.dtheta) + round_half_up(n.n_theta * r / 4096.0) * kDegPerBam};
+                   deg_of(o.dtheta) + 16.0 * n.n_theta * r_q16_turn * kDegPerBam};
 }
 
 OdometryD noisy_odometry(const OdometryD& o, double n_x, double n_y, double n_theta, const SpreadD& s) {
@@ -74,6 +75,16 @@ PoseD move(const PoseD& p, const OdometryD& d) {
   const double t = rad(p.theta), c = std::cos(t), s = std::sin(t);
   // The robot's right axis is (sin, -cos), its forward axis (cos, sin) (eq. 4.3.5).
   return PoseD{p.x + d.dx * s + d.dy * c, p.y - d.dx * c + d.dy * s, p.theta + d.dtheta};
+}
+
+PoseD move_on_grid(const PoseD& p, const OdometryD& d) {
+  // theta to the nearest of 2,048 directions (ties up), sin and cos rounded to q12.
+  const double k = std::fmod(round_half_up(bam_of(p.theta) / 2097152.0), 2048.0);
+  const double s = std::round(4096.0 * std::sin(k * (kPi / 1024.0)));
+  const double c = std::round(4096.0 * std::cos(k * (kPi / 1024.0)));
+  const double dx = d.dx * kQ4, dy = d.dy * kQ4;  // whole 1/16 mm: every product and sum below is exact
+  return PoseD{p.x + round_half_up((dx * s + dy * c) / 4096.0) / kQ4,
+               p.y + round_half_up((dy * s - dx * c) / 4096.0) / kQ4, p.theta + d.dtheta};
 }
 
 // ------------------------------------------------------------------ weigh

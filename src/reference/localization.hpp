@@ -6,7 +6,7 @@
 // 4.2.1-4.2.2, systematic resampling, weighted means and spreads. It shares
 // declared data with the core (the constants and enums of localization.hpp,
 // kFieldLines, kLandmarks, FilterParams, the documented rounding rule) and
-// the generator's outputs as inputs (rng_next, gauss_q12: the one source of
+// the generator's outputs as inputs (rng_next, gauss_q12, step_noise: the one source of
 // randomness both filters draw from, in the same order), never code.
 //
 // Units: positions in mm, angles in degrees (any range; every difference of
@@ -77,8 +77,8 @@ SpreadD step_spread(const Odometry& odometry, const FilterParams& params);
 
 // The noisy odometry of one particle as localization.hpp documents it (given
 // the core's deviates and the core's integer spread): dx + round(n_x s_t /
-// 4096) on the 1/16 mm grid, likewise dy, dtheta + round(n_theta s_r / 4096)
-// in binary angle units; exact.
+// 4096) on the 1/16 mm grid, likewise dy, dtheta + 16 n_theta round(s_r /
+// 2^16) in binary angle units; exact.
 OdometryD noisy_odometry(const Odometry& odometry, const StepNoise& noise, const StepSpread& spread);
 // The same with nothing rounded: deviates n (standard normal) times the sds.
 OdometryD noisy_odometry(const OdometryD& odometry, double n_x, double n_y, double n_theta, const SpreadD& spread);
@@ -86,6 +86,11 @@ OdometryD noisy_odometry(const OdometryD& odometry, double n_x, double n_y, doub
 // Eq. 4.3.5 read backwards, "move, then turn": x + dx sin(theta) + dy cos(theta),
 // y - dx cos(theta) + dy sin(theta), theta + dtheta (libm sin and cos).
 PoseD move(const PoseD& pose, const OdometryD& noisy);
+// The same on the grid localization.hpp documents for move_particle: theta
+// at the nearest of 2,048 directions, sin and cos rounded to 1/4096 (libm's,
+// rounded), the noisy odometry in whole 1/16 mm (noisy_odometry's), the
+// rotated step rounded to 1/16 mm (ties up); not clamped. Exact in double.
+PoseD move_on_grid(const PoseD& pose, const OdometryD& noisy);
 
 // ------------------------------------------------------------------ weigh (sec. 4.3)
 
@@ -181,7 +186,7 @@ bool inside_field(double x, double y);
 // ------------------------------------------------------------------ the whole filter in double
 
 // The filter of localization.hpp with nothing quantized: the same generator
-// (rng_seed, then rng_next and gauss_q12 in the core's order), the same
+// (rng_seed, then rng_next, gauss_q12 and step_noise in the core's order), the same
 // decisions (Cutoff::exponent16, so that nonzero and the thesis's reset read
 // as in the core; the reset counts N - floor(N mean / threshold)), every
 // value in double. Its random draws stay in step with the core's as long as

@@ -112,8 +112,8 @@ void predict(const Odometry& odometry, Filter* f) {
   const SpreadD spread = ref::step_spread(odometry, f->params);
   const OdometryD o = from_core(odometry);
   for (PoseD& p : f->poses) {
-    const double nx = gauss(&f->rng), ny = gauss(&f->rng), nt = gauss(&f->rng);
-    p = move(p, noisy_odometry(o, nx, ny, nt, spread));
+    const StepNoise n = step_noise(&f->rng);  // the core's deviates, the same stream
+    p = move(p, noisy_odometry(o, n.n_x / 4096.0, n.n_y / 4096.0, n.n_theta / 4096.0, spread));
     p.x = clamp(p.x, -kPoseLimitMm, kPoseLimitMm);
     p.y = clamp(p.y, -kPoseLimitMm, kPoseLimitMm);
   }

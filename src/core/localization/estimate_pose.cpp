@@ -3,7 +3,7 @@
 #include <cstdint>
 
 #include "core/numerics/bits.hpp"
-#include "core/numerics/fine_trig.hpp"
+#include "core/numerics/grid_trig.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "weight_update.hpp"
@@ -49,9 +49,9 @@ Status estimate_pose(const ParticleFilter& filter, PoseEstimate* out) noexcept {
     total += static_cast<std::uint32_t>(w);
     sx += std::int64_t{w} * clamp_to_pose_limit(p.pose.x);
     sy += std::int64_t{w} * clamp_to_pose_limit(p.pose.y);
-    const SinCos t = fine_trig::sincos(p.pose.theta);
-    sc += std::int64_t{w} * (t.cos >> 15);  // q15: sums < 2^31 * 2^15
-    ss += std::int64_t{w} * (t.sin >> 15);
+    const grid_trig::SinCosQ12 t = grid_trig::sincos(p.pose.theta);
+    sc += std::int64_t{w} * t.cos;  // q12: sums < 2^31 * 2^12
+    ss += std::int64_t{w} * t.sin;
   }
   if (total == 0) return Status::domain_error;
   PoseEstimate e{};

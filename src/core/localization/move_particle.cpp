@@ -2,7 +2,7 @@
 // odometry plus gait noise, and the noise's spread for a step.
 #include <cstdint>
 
-#include "core/numerics/fine_trig.hpp"
+#include "core/numerics/grid_trig.hpp"
 #include "random_kernel.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
@@ -11,25 +11,25 @@ namespace turf {
 
 namespace {
 
+// s_r in 2^-16 turn, rounded (localization.hpp: dtheta').
+inline std::int32_t rotation_sd_q16_turn(const StepSpread& s) noexcept {
+  return static_cast<std::int32_t>((s.rotation_sd_bam >> 16) + ((s.rotation_sd_bam >> 15) & 1u));
+}
+
 // move_particle's body, inlined into predict's loop.
-inline Pose move(Pose pose, const Odometry& o, const StepNoise& n, const StepSpread& spread) noexcept {
-  // The noisy odometry in 32 bits: |n| < 3.5 * 2^12 and s_t < 2^16, so
-  // |n s_t| < 2^30; |o.d| <= 1000 mm q4 < 2^14: |d'| < 2^19.
-  const std::int32_t dx = o.dx + round_shift32(n.n_x * spread.translation_sd, kQ12Shift);
-  const std::int32_t dy = o.dy + round_shift32(n.n_y * spread.translation_sd, kQ12Shift);
-  // round(n_theta s_r / 4096) with s_r < 2^31 + 2^29 unsigned: the magnitude's
-  // product in one MULTU, rounded half up as round_shift does (for a negative
-  // product -m that is -floor((m + 2047) / 4096)); taken modulo 2^32 (a turn).
-  const std::uint64_t m = std::uint64_t{abs_u32(n.n_theta)} * spread.rotation_sd_bam;
-  const auto dtheta = n.n_theta >= 0 ? static_cast<std::uint32_t>((m + 2048) >> kQ12Shift)
-                                     : 0u - static_cast<std::uint32_t>((m + 2047) >> kQ12Shift);
-  const SinCos sc = fine_trig::sincos(pose.theta);
-  // Right axis (sin, -cos), forward axis (cos, sin): |d'| < 2^19, trig <= 2^30,
-  // so the sums < 2^50 and their rounded shift < 2^20; |x| <= kPoseLimit < 2^21.
-  const auto mx = static_cast<std::int32_t>(
-      round_shift(std::int64_t{dx} * sc.sin + std::int64_t{dy} * sc.cos, kQ30Shift));
-  const auto my = static_cast<std::int32_t>(
-      round_shift(std::int64_t{dy} * sc.sin - std::int64_t{dx} * sc.cos, kQ30Shift));
+inline Pose move(Pose pose, const Odometry& o, const StepNoise& n, mm_q4 translation_sd,
+                 std::int32_t rotation_sd) noexcept {
+  // |n| < 3.5 * 2^12 and s_t < 2^16, so |n s_t| < 2^30; |o.d| <= 1000 mm q4:
+  // |d'| <= 16000 + 229372 < 2^18. |n s_r| < 14336 * 2^16 < 2^30, its 16
+  // times taken modulo 2^32 (a turn).
+  const std::int32_t dx = o.dx + round_shift32(n.n_x * translation_sd, kQ12Shift);
+  const std::int32_t dy = o.dy + round_shift32(n.n_y * translation_sd, kQ12Shift);
+  const std::uint32_t dtheta = static_cast<std::uint32_t>(n.n_theta * rotation_sd) << 4;
+  const grid_trig::SinCosQ12 t = grid_trig::sincos(pose.theta);
+  // Right axis (sin, -cos), forward axis (cos, sin): |dx s + dy c| <=
+  // |d'| |(s, c)| < 2^18.5 * 2^12: one MULT a product, the sums in int32.
+  const std::int32_t mx = round_shift32(dx * t.sin + dy * t.cos, kQ12Shift);
+  const std::int32_t my = round_shift32(dy * t.sin - dx * t.cos, kQ12Shift);
   pose.x = clamp_to_pose_limit(clamp_to_pose_limit(pose.x) + mx);  // a caller's pose beyond the limit starts at it
   pose.y = clamp_to_pose_limit(clamp_to_pose_limit(pose.y) + my);
   pose.theta = pose.theta + o.dtheta + Angle{dtheta};
@@ -59,19 +59,16 @@ Pose move_particle(Pose pose, const Odometry& o, const StepNoise& n, const StepS
   const StepNoise noise{limit(n.n_x, kNoiseLimit), limit(n.n_y, kNoiseLimit), limit(n.n_theta, kNoiseLimit)};
   const StepSpread bounded{spread.translation_sd < 0 ? 0 : spread.translation_sd > 0xFFFF ? 0xFFFF : spread.translation_sd,
                            spread.rotation_sd_bam};
-  return move(pose, odometry, noise, bounded);
+  return move(pose, odometry, noise, bounded.translation_sd, rotation_sd_q16_turn(bounded));
 }
 
 Status predict(const Odometry& odometry, ParticleFilter* filter) noexcept {
   if (filter == nullptr || !odometry_in_range(odometry)) return Status::invalid_argument;
   const StepSpread spread = step_spread(odometry, filter->params);
+  const std::int32_t rotation_sd = rotation_sd_q16_turn(spread);
   Rng rng = filter->rng;  // in registers: the particles' stores cannot alias it
   for (Particle& p : filter->particles) {
-    StepNoise n{};
-    n.n_x = random_kernel::gauss(&rng);
-    n.n_y = random_kernel::gauss(&rng);
-    n.n_theta = random_kernel::gauss(&rng);
-    p.pose = move(p.pose, odometry, n, spread);
+    p.pose = move(p.pose, odometry, random_kernel::step_noise(&rng), spread.translation_sd, rotation_sd);
   }
   filter->rng = rng;
   return Status::ok;

@@ -1,6 +1,7 @@
-// Internal: the generator's step and the inverse-CDF Gaussian inline, for
-// the loops that draw three deviates a particle (predict); rng_next and
-// gauss_q12 are these (localization.hpp documents both).
+// Internal: the generator's step, the inverse-CDF Gaussian and predict's
+// three coarse deviates inline, for the loops that draw them a particle;
+// rng_next, gauss_q12 and step_noise are these (localization.hpp documents
+// all three).
 #ifndef TURF_CORE_RANDOM_KERNEL_HPP
 #define TURF_CORE_RANDOM_KERNEL_HPP
 
@@ -38,6 +39,20 @@ inline q12 gauss(Rng* rng) noexcept {
   const std::int32_t a = kGaussQuantiles.q12[bin], b = kGaussQuantiles.q12[bin + 1];
   const q12 v = a + (((b - a) * f) >> 16);  // (b - a) < 2^11: the product fits 27 bits
   return (u >> 31) != 0 ? -v : v;
+}
+
+// A 10-bit field (bit 9 the sign, bits 0..8 a bin of kGaussQuantiles) as
+// the bin's midpoint, rounded half up: the variance is 0.9991 as gauss's.
+inline q12 coarse_gauss(std::uint32_t field) noexcept {
+  const std::uint32_t bin = field & (kGaussBins - 1);
+  const q12 v = (kGaussQuantiles.q12[bin] + kGaussQuantiles.q12[bin + 1] + 1) >> 1;
+  return (field & kGaussBins) != 0 ? -v : v;
+}
+
+// One output's bits 22..31, 12..21 and 2..11 as n_x, n_y, n_theta.
+inline StepNoise step_noise(Rng* rng) noexcept {
+  const std::uint32_t u = next(rng);
+  return StepNoise{coarse_gauss(u >> 22), coarse_gauss(u >> 12), coarse_gauss(u >> 2)};
 }
 
 }  // namespace random_kernel

@@ -27,15 +27,21 @@ inline q30 sin_quarter(std::uint32_t r) noexcept {
   return a + static_cast<q30>((std::uint64_t{static_cast<std::uint32_t>(b - a)} * f) >> 16);
 }
 
-inline SinCos sincos(Angle a) noexcept {
-  const std::uint32_t quadrant = a.bam >> 30, r = a.bam & 0x3FFFFFFFu;
-  const q30 s = sin_quarter(r), c = sin_quarter(0x40000000u - r);  // sin r, cos r
+// The sin and cos of quadrant * 90 deg + r from s = sin r, c = cos r (any
+// struct of two int32: sin, cos).
+template <typename SinAndCos>
+inline SinAndCos by_quadrant(std::uint32_t quadrant, std::int32_t s, std::int32_t c) noexcept {
   switch (quadrant) {
     case 0: return {s, c};
     case 1: return {c, -s};
     case 2: return {-s, -c};
     default: return {-c, s};
   }
+}
+
+inline SinCos sincos(Angle a) noexcept {
+  const std::uint32_t r = a.bam & 0x3FFFFFFFu;
+  return by_quadrant<SinCos>(a.bam >> 30, sin_quarter(r), sin_quarter(0x40000000u - r));  // sin r, cos r
 }
 
 }  // namespace fine_trig
