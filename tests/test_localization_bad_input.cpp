@@ -42,6 +42,13 @@ TEST(Localization, BadReadingsAreRejectedAndChangeNothing) {
   // Null pointers and bad parameters.
   EXPECT_EQ(srl_step(Odometry{}, StepReadings{}, nullptr, fx.workspace.get(), &out), Status::invalid_argument);
   EXPECT_EQ(predict(Odometry{}, nullptr), Status::invalid_argument);
+  // The generator's draws take a null generator and give 0 (localization.hpp).
+  rng_seed(1, nullptr);
+  EXPECT_EQ(rng_next(nullptr), 0u);
+  EXPECT_EQ(rng_below(nullptr, 10), 0u);
+  EXPECT_EQ(gauss_q12(nullptr), 0);
+  const StepNoise none = step_noise(nullptr);
+  EXPECT_EQ(none.n_x | none.n_y | none.n_theta, 0);
   EXPECT_EQ(normalize_weights(nullptr), Status::invalid_argument);
   EXPECT_EQ(estimate_pose(*fx.filter, nullptr), Status::invalid_argument);
   FilterParams bad = kDefaultFilterParams;

@@ -63,7 +63,8 @@ using likelihood_q31 = std::uint32_t;
 
 // xoshiro128++ (Blackman & Vigna): 128 bits of state, 32-bit outputs, only
 // shifts, rotations and additions. Seeded through splitmix32 so that any
-// 32-bit seed (0 included) gives a good state.
+// 32-bit seed (0 included) gives a good state. Every draw below takes a
+// null generator and gives 0 (rng_seed then does nothing).
 struct Rng {
   std::uint32_t s[4];
 };

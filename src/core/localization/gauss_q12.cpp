@@ -5,6 +5,6 @@
 
 namespace turf {
 
-q12 gauss_q12(Rng* rng) noexcept { return random_kernel::gauss(rng); }
+q12 gauss_q12(Rng* rng) noexcept { return rng == nullptr ? 0 : random_kernel::gauss(rng); }
 
 }  // namespace turf

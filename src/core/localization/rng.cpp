@@ -27,7 +27,7 @@ void rng_seed(std::uint32_t seed, Rng* rng) noexcept {
   if ((rng->s[0] | rng->s[1] | rng->s[2] | rng->s[3]) == 0) rng->s[0] = 1;  // never all zero
 }
 
-std::uint32_t rng_next(Rng* rng) noexcept { return random_kernel::next(rng); }
+std::uint32_t rng_next(Rng* rng) noexcept { return rng == nullptr ? 0 : random_kernel::next(rng); }
 
 std::uint32_t rng_below(Rng* rng, std::uint32_t n) noexcept {
   // The high word of output * n: one MULTU, no division; bias < n / 2^32.

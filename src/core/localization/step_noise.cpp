@@ -6,6 +6,6 @@
 
 namespace turf {
 
-StepNoise step_noise(Rng* rng) noexcept { return random_kernel::step_noise(rng); }
+StepNoise step_noise(Rng* rng) noexcept { return rng == nullptr ? StepNoise{0, 0, 0} : random_kernel::step_noise(rng); }
 
 }  // namespace turf
