@@ -118,7 +118,8 @@ TEST(LocalizationDifferential, PredictIsEq435OnTheDocumentedGrid) {
     }
   }
   std::printf("  predict: %ld poses equal to eq. 4.3.5 on the documented grid (x, y, theta bit for bit); against "
-              "libm's sin and cos worst %.5f of a step of 100 mm or more (bound 0.0018 of the step + 1/16 mm: its closest approach %.4f mm)\n",
+              "libm's sin and cos worst %.5f of a step of 100 mm or more (bound 0.0018 of the step + 1/16 mm: "
+              "its closest approach %.4f mm)\n",
               poses, worst_libm, -worst_libm_bound);
   EXPECT_GT(poses, 40000 / kStride);
 }

@@ -365,10 +365,10 @@ Status reset_from_landmark(const LandmarkReading& reading, const WeighResult& we
 
 // The weighted mean position, the circular mean heading (atan2 of the
 // weighted sums of cos and sin, taken on move_particle's grid: each heading
-// at the nearest of 2,048 directions, q12, so the mean is within 0.1 deg of
-// the exact one), and the weighted standard deviations (of x, of y, and of
-// theta's differences from its mean, wrapped). The thesis's stop rule reads
-// mean x + sd x.
+// at the nearest of 2,048 directions, q12, so that a cloud of one heading
+// comes back within 0.1 deg of it), and the weighted standard deviations (of
+// x, of y, and of theta's differences from its mean, wrapped). The thesis's
+// stop rule reads mean x + sd x.
 struct PoseEstimate {
   Pose mean;
   mm_q4 sd_x, sd_y;
