@@ -1,6 +1,6 @@
 // Google Benchmark: the wall/line step (thesis sec. 2.3) on corpus frames
 // (build/corpus.pack: make build/corpus.pack), the core against the double
-// reference and, on the host, against OpenCV's cv::HoughLinesPointSet on the
+// reference (the edge points, the Hough) and, on the host, against OpenCV's cv::HoughLinesPointSet on the
 // same edge points at the same resolution. Every benchmark runs over the same
 // frames per iteration (every 10th corpus frame: 271) and reports the time per
 // frame ("per_frame") and votes (90 a point) per second. Target cycles come
@@ -30,6 +30,7 @@ struct CorpusFrame {
   Frame frame;
   CameraModel model;
   CameraTransform transform;
+  FieldMask field;    // the core's
   EdgePoints points;  // the core's, with the default rules
 };
 
@@ -48,12 +49,11 @@ const Corpus& corpus() {
   static const Corpus c = [] {
     Corpus out;
     auto scratch = std::make_unique<EdgeWorkspace>();
-    auto field = std::make_unique<FieldMask>();
     const auto keep = [&](std::uint32_t, const bench::PackedFrame& f, const CameraModel& model,
                           const CameraTransform& transform) {
       auto cf = std::make_unique<CorpusFrame>();
-      if (make_field_mask(f.frame, field.get()) != Status::ok ||
-          extract_edge_points(f.frame, *field, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok) {
+      if (make_field_mask(f.frame, &cf->field) != Status::ok ||
+          extract_edge_points(f.frame, cf->field, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok) {
         return false;
       }
       cf->frame = f.frame;
@@ -89,6 +89,45 @@ void finish(benchmark::State& state, const Corpus& c) {
   state.counters["frames"] = frames;
 }
 
+// `step` on every frame, with the counters above.
+template <typename Step>
+void time_lines(benchmark::State& state, Step step) {
+  const Corpus& c = corpus();
+  if (!start(state, c)) return;
+  bench::time_frames(state, c, step);
+  finish(state, c);
+}
+
+// The step's first two stages alone (sec. 2.3.1-2.3.3 (1)): the field mask
+// of a frame, and the edge points from the frame and its mask.
+void BM_lines_make_field_mask(benchmark::State& state) {
+  auto field = std::make_unique<FieldMask>();
+  time_lines(state, [&](const CorpusFrame& f) {
+    benchmark::DoNotOptimize(make_field_mask(f.frame, field.get()));
+    benchmark::DoNotOptimize(field->bits[0][0]);
+  });
+}
+BENCHMARK(BM_lines_make_field_mask);
+
+void BM_lines_extract_edge_points(benchmark::State& state) {
+  auto scratch = std::make_unique<EdgeWorkspace>();
+  auto points = std::make_unique<EdgePoints>();
+  time_lines(state, [&](const CorpusFrame& f) {
+    benchmark::DoNotOptimize(extract_edge_points(f.frame, f.field, kDefaultLineParams, scratch.get(), points.get()));
+    benchmark::DoNotOptimize(points->count);
+  });
+}
+BENCHMARK(BM_lines_extract_edge_points);
+
+// The reference's edge points from the frame (its own field test included).
+void BM_lines_ref_edge_points(benchmark::State& state) {
+  time_lines(state, [](const CorpusFrame& f) {
+    const std::vector<ref::EdgePointD> points = ref::edge_points(f.frame, kDefaultLineParams, ref::Flavour::reference);
+    benchmark::DoNotOptimize(points.data());
+  });
+}
+BENCHMARK(BM_lines_ref_edge_points);
+
 void BM_lines_hough_transform(benchmark::State& state) {
   const Corpus& c = corpus();
   if (!start(state, c)) return;
@@ -105,16 +144,13 @@ void BM_lines_hough_transform(benchmark::State& state) {
 BENCHMARK(BM_lines_hough_transform);
 
 void BM_lines_extract_lines(benchmark::State& state) {
-  const Corpus& c = corpus();
-  if (!start(state, c)) return;
   auto workspace = std::make_unique<LineWorkspace>();
   auto result = std::make_unique<LineResult>();
-  bench::time_frames(state, c, [&](const CorpusFrame& f) {
+  time_lines(state, [&](const CorpusFrame& f) {
     benchmark::DoNotOptimize(extract_lines(f.frame, f.transform, f.model, kDefaultLineParams, workspace.get(),
                                            result.get()));
     benchmark::DoNotOptimize(result->count);
   });
-  finish(state, c);
 }
 BENCHMARK(BM_lines_extract_lines);
 
