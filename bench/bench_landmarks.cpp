@@ -6,6 +6,7 @@
 //   extract_landmarks      turf::extract_landmarks (blobs, pairs, measurement)
 //   ref_extract_landmarks  ref::extract_landmarks (flood fill, the same pair
 //                          rules, the geometry in double; the height rule)
+//   find_colour_blobs      the first stage alone, core and reference
 // Per iteration every frame once; "per_frame" is the time of one. Target
 // cycles come from `make cycles` (bench/landmarks_cycles).
 #include <benchmark/benchmark.h>
@@ -77,27 +78,50 @@ void finish(benchmark::State& state, const Corpus& c) {
   state.counters["sightings"] = static_cast<double>(c.sightings);
 }
 
-void BM_landmarks_extract_landmarks(benchmark::State& state) {
+// `step` on every frame, with the counters above.
+template <typename FrameStep>
+void time_landmarks(benchmark::State& state, FrameStep step) {
   const Corpus& c = corpus();
   if (!bench::corpus_ready(state, c.ok)) return;
+  bench::time_frames(state, c, step);
+  finish(state, c);
+}
+
+void BM_landmarks_extract_landmarks(benchmark::State& state) {
   auto step = std::make_unique<Step>();
-  bench::time_frames(state, c, [&](const CorpusFrame& f) {
+  time_landmarks(state, [&](const CorpusFrame& f) {
     benchmark::DoNotOptimize(extract_landmarks(f.frame, f.transform, f.model, &step->workspace, &step->result));
     benchmark::DoNotOptimize(step->result.sightings.count);
   });
-  finish(state, c);
 }
 BENCHMARK(BM_landmarks_extract_landmarks);
 
 void BM_landmarks_ref_extract_landmarks(benchmark::State& state) {
-  const Corpus& c = corpus();
-  if (!bench::corpus_ready(state, c.ok)) return;
-  bench::time_frames(state, c, [&](const CorpusFrame& f) {
+  time_landmarks(state, [](const CorpusFrame& f) {
     const ref::LandmarksD d = ref::extract_landmarks(f.frame, f.exact, kErs1100Camera, f.kind);
     benchmark::DoNotOptimize(d.sightings.sightings.size());
   });
-  finish(state, c);
 }
 BENCHMARK(BM_landmarks_ref_extract_landmarks);
+
+// The step's first stage alone: the colour blobs of a frame (run-length runs
+// and union-find in the core, a flood fill in the reference).
+void BM_landmarks_find_colour_blobs(benchmark::State& state) {
+  auto step = std::make_unique<Step>();
+  auto blobs = std::make_unique<ColourBlobs>();
+  time_landmarks(state, [&](const CorpusFrame& f) {
+    benchmark::DoNotOptimize(find_colour_blobs(f.frame, &step->workspace, blobs.get()));
+    benchmark::DoNotOptimize(blobs->count);
+  });
+}
+BENCHMARK(BM_landmarks_find_colour_blobs);
+
+void BM_landmarks_ref_find_colour_blobs(benchmark::State& state) {
+  time_landmarks(state, [](const CorpusFrame& f) {
+    const ref::ColourBlobsD d = ref::find_colour_blobs(f.frame);
+    benchmark::DoNotOptimize(d.blobs.size());
+  });
+}
+BENCHMARK(BM_landmarks_ref_find_colour_blobs);
 
 }  // namespace
