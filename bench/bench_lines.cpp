@@ -32,6 +32,11 @@ struct CorpusFrame {
   CameraTransform transform;
   FieldMask field;    // the core's
   EdgePoints points;  // the core's, with the default rules
+  HoughPeak peaks[kPolarities];
+  // The core's segments of the peaks and their observations (extract_lines' order).
+  int segments = 0;
+  LineSegment segment[kPolarities];
+  LineObservation observation[kPolarities];
 };
 
 // The frames and their edge points in every form, made once.
@@ -49,12 +54,26 @@ const Corpus& corpus() {
   static const Corpus c = [] {
     Corpus out;
     auto scratch = std::make_unique<EdgeWorkspace>();
+    auto hough = std::make_unique<HoughWorkspace>();
     const auto keep = [&](std::uint32_t, const bench::PackedFrame& f, const CameraModel& model,
                           const CameraTransform& transform) {
       auto cf = std::make_unique<CorpusFrame>();
       if (make_field_mask(f.frame, &cf->field) != Status::ok ||
-          extract_edge_points(f.frame, cf->field, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok) {
+          extract_edge_points(f.frame, cf->field, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok ||
+          hough_transform(cf->points, hough.get(), cf->peaks) != Status::ok) {
         return false;
+      }
+      for (int p = 0; p < kPolarities; ++p) {
+        LineSegment& seg = cf->segment[cf->segments];
+        if (segment_from_peak(cf->points, static_cast<Polarity>(p), cf->peaks[p], kDefaultLineParams, &seg) !=
+            Status::ok) {
+          continue;
+        }
+        if (observe_segment(seg, transform, model, kDefaultLineParams, &cf->observation[cf->segments]) ==
+            Status::invalid_argument) {
+          return false;
+        }
+        ++cf->segments;
       }
       cf->frame = f.frame;
       cf->model = model;
@@ -127,6 +146,48 @@ void BM_lines_ref_edge_points(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_lines_ref_edge_points);
+
+// The stages after the Hough, each on the core's input of the frame: the
+// segments of both peaks, the observation of each segment, its kind by the
+// band (sec. 2.3.4-2.3.5, 4.3.1; the default rules).
+void BM_lines_segment_from_peak(benchmark::State& state) {
+  LineSegment seg{};
+  time_lines(state, [&](const CorpusFrame& f) {
+    for (int p = 0; p < kPolarities; ++p) {
+      benchmark::DoNotOptimize(
+          segment_from_peak(f.points, static_cast<Polarity>(p), f.peaks[p], kDefaultLineParams, &seg));
+    }
+    benchmark::DoNotOptimize(seg.reliability);
+  });
+}
+BENCHMARK(BM_lines_segment_from_peak);
+
+// `step(frame, k)` on each of a frame's segments k, every frame.
+template <typename SegmentStep>
+void time_segments(benchmark::State& state, SegmentStep step) {
+  time_lines(state, [&](const CorpusFrame& f) {
+    for (int k = 0; k < f.segments; ++k) step(f, k);
+  });
+}
+
+void BM_lines_observe_segment(benchmark::State& state) {
+  LineObservation o{};
+  time_segments(state, [&](const CorpusFrame& f, int k) {
+    benchmark::DoNotOptimize(observe_segment(f.segment[k], f.transform, f.model, kDefaultLineParams, &o));
+    benchmark::DoNotOptimize(o.status);
+  });
+}
+BENCHMARK(BM_lines_observe_segment);
+
+void BM_lines_classify_band(benchmark::State& state) {
+  LineSegment seg{};
+  time_segments(state, [&](const CorpusFrame& f, int k) {
+    seg = f.segment[k];
+    benchmark::DoNotOptimize(classify_band(f.field, f.transform, f.model, f.observation[k], &seg));
+    benchmark::DoNotOptimize(seg.kind);
+  });
+}
+BENCHMARK(BM_lines_classify_band);
 
 void BM_lines_hough_transform(benchmark::State& state) {
   const Corpus& c = corpus();
