@@ -29,31 +29,33 @@ int srl_build_states(SrlState* states) {
 }
 
 // How the line kernel's tests sort a reading's (particle, candidate) pairs:
-// within the lambda reach of lambda_j's table interval, within both reaches
-// (the Gaussian's sigmas interpolated), and with an exponent below 16 (exp
-// evaluated). The kernel's own tests, repeated (line_kernel.hpp).
+// in the particle's window (tested at all), within the lambda reach of
+// lambda_j's table interval, within both reaches (the Gaussian's sigmas
+// interpolated), and with an exponent below 16 (exp evaluated). The kernel's
+// own tests, repeated (line_kernel.hpp).
 struct SrlReachCounts {
-  std::int32_t in_lambda, in_both, exps;
+  std::int32_t in_window, in_lambda, in_both, exps;
 };
 SrlReachCounts srl_reach_counts(const LineReading& r, const ParticleFilter& f) {
-  SrlReachCounts n{0, 0, 0};
+  SrlReachCounts n{0, 0, 0, 0};
   line_kernel::LineContext c{};
   if (!line_kernel::make_context(r, &c)) return n;
+  static line_kernel::CandidateWindows windows;
+  line_kernel::make_windows(c, &windows);
   for (const Particle& particle : f.particles) {
-    const line_kernel::Projections p = line_kernel::project(particle.pose.x, particle.pose.y);
+    const mm_q4 x = clamp_to_pose_limit(particle.pose.x), y = clamp_to_pose_limit(particle.pose.y);
     const Angle zeta_plus_theta = c.zeta + particle.pose.theta;
-    for (int j = c.first; j < c.first + c.count; ++j) {
-      const SrlLine& line = kSrlLines.line[j];
-      const mm_q4 s = line.rho - p.u[line.direction];
+    const auto count = [&](const SrlLine& line, mm_q4 s) {
+      ++n.in_window;
       const mm_q4 lambda_j = s < 0 ? -s : s;
       const std::uint32_t k = static_cast<std::uint32_t>(lambda_j) >> kLineNoiseStepShift;
       const LineReach& reach = kLineReach.r[k < kLineNoiseSteps ? k : kLineNoiseSteps];
       const std::uint32_t dlambda = abs_u32(c.lambda - lambda_j);
-      if (dlambda >= reach.lambda_q4) continue;
+      if (dlambda >= reach.lambda_q4) return;
       ++n.in_lambda;
       const Angle foot = s >= 0 ? line.foot_if_below : line.foot_if_above;
       const std::uint32_t dzeta = abs_u32((zeta_plus_theta - foot).signed_bam() >> 12);
-      if (dzeta >= reach.zeta) continue;
+      if (dzeta >= reach.zeta) return;
       ++n.in_both;
       const LineNoise noise = likelihood::line_noise_at(lambda_j);
       std::uint32_t a = 0, b = 0;
@@ -61,6 +63,11 @@ SrlReachCounts srl_reach_counts(const LineReading& r, const ParticleFilter& f) {
           likelihood::t_squared(dzeta, noise.inv_zeta_q30, &b) && a + b < likelihood::kELimitQ16) {
         ++n.exps;
       }
+    };
+    const int row = line_kernel::window_row(x, y, zeta_plus_theta);
+    for (int w = 0; w < windows.count[row]; ++w) {
+      const SrlLine& line = kSrlLines.line[windows.line[row][w]];
+      count(line, line.rho - line_kernel::project(line.direction, x, y));
     }
   }
   return n;
@@ -71,10 +78,10 @@ const char* srl_kind_name(LineKind kind) {
 }
 
 // One list line (srl_list): phase function scenario state pose kind lambda_mm
-// zeta_deg candidates in_lambda in_both exps nonzero replaced resampled ("-":
+// zeta_deg tested in_lambda in_both exps nonzero replaced resampled ("-":
 // not applicable; resampled: 1 when the step re-placed, as srl_step decides).
 void srl_print(const char* phase, const char* function, const SrlState& s, int k, const char* kind, double lambda_mm,
-               double zeta_deg, int candidates, const SrlReachCounts* n, int nonzero, int replaced,
+               double zeta_deg, const SrlReachCounts* n, int nonzero, int replaced,
                int resampled = -1) {
   std::printf("%s %s %s %d %s %s", phase, function, kSrlScenarios[s.scenario], k, kSrlPoses[s.pose].name, kind);
   if (lambda_mm >= 0) {
@@ -83,7 +90,7 @@ void srl_print(const char* phase, const char* function, const SrlState& s, int k
     std::printf(" - -");
   }
   if (n != nullptr) {
-    std::printf(" %d %d %d %d", candidates, n->in_lambda, n->in_both, n->exps);
+    std::printf(" %d %d %d %d", n->in_window, n->in_lambda, n->in_both, n->exps);
   } else {
     std::printf(" - - - -");
   }
@@ -98,7 +105,6 @@ void srl_print(const char* phase, const char* function, const SrlState& s, int k
 }
 double srl_mm(mm_q4 v) { return static_cast<double>(v) / kMmOne; }
 double srl_deg(Angle a) { return static_cast<double>(angle_to_deg_q16(a)) / kQ16One; }
-int srl_candidates(LineKind kind) { return kind == LineKind::wall ? 8 : kind == LineKind::line ? 3 : 11; }
 
 // The measured calls (usage: the top of bench/cycle_harness.cpp); `list`
 // prints them instead of being traced (the same calls, in the same order).
@@ -118,11 +124,11 @@ void srl_measure(bool stages, bool list, const SrlState* states) {
     if (stages) {
       f = s.filter;
       g_sink = static_cast<std::int32_t>(predict(kSrlOdometry, &f));
-      if (list) srl_print("stages", "predict", s, k, "-", -1, 0, 0, nullptr, -1, -1);
+      if (list) srl_print("stages", "predict", s, k, "-", -1, 0, nullptr, -1, -1);
       predicted = f;
       g_sink = static_cast<std::int32_t>(weigh_landmark(landmark, &f, &workspace, &w)) + w.nonzero;
       if (list) {
-        srl_print("stages", "weigh_landmark", s, k, "landmark", srl_mm(landmark.distance), srl_deg(landmark.bearing), 0,
+        srl_print("stages", "weigh_landmark", s, k, "landmark", srl_mm(landmark.distance), srl_deg(landmark.bearing),
                   nullptr, w.nonzero, -1);
       }
       for (const LineReading& r : lines) {
@@ -131,23 +137,23 @@ void srl_measure(bool stages, bool list, const SrlState* states) {
         if (list) {
           const SrlReachCounts n = srl_reach_counts(r, predicted);
           srl_print("stages", "weigh_line", s, k, srl_kind_name(r.kind), srl_mm(r.lambda), srl_deg(r.zeta),
-                    srl_candidates(r.kind), &n, w.nonzero, -1);
+                    &n, w.nonzero, -1);
         }
       }
       // The state the last weigh (unknown kind, the painted line) left.
       g_sink = static_cast<std::int32_t>(normalize_weights(&f));
-      if (list) srl_print("stages", "normalize_weights", s, k, "-", -1, 0, 0, nullptr, -1, -1);
+      if (list) srl_print("stages", "normalize_weights", s, k, "-", -1, 0, nullptr, -1, -1);
       g_sink = effective_sample_size(f);
-      if (list) srl_print("stages", "effective_sample_size", s, k, "-", -1, 0, 0, nullptr, -1, -1);
+      if (list) srl_print("stages", "effective_sample_size", s, k, "-", -1, 0, nullptr, -1, -1);
       g_sink = static_cast<std::int32_t>(replace_particles(&f, &workspace));
-      if (list) srl_print("stages", "replace_particles", s, k, "-", -1, 0, 0, nullptr, -1, -1);
+      if (list) srl_print("stages", "replace_particles", s, k, "-", -1, 0, nullptr, -1, -1);
       std::int32_t replaced = 0;
       g_sink = static_cast<std::int32_t>(reset_from_line(lines[3], w, &f, &replaced)) + replaced;
       if (list) srl_print("stages", "reset_from_line", s, k, "unknown", srl_mm(lines[3].lambda), srl_deg(lines[3].zeta),
-                          0, nullptr, w.nonzero, replaced);
+                          nullptr, w.nonzero, replaced);
       PoseEstimate e{};
       g_sink = static_cast<std::int32_t>(estimate_pose(f, &e)) + e.mean.x;
-      if (list) srl_print("stages", "estimate_pose", s, k, "-", -1, 0, 0, nullptr, -1, -1);
+      if (list) srl_print("stages", "estimate_pose", s, k, "-", -1, 0, nullptr, -1, -1);
     } else {
       for (int i = 2; i < 4; ++i) {
         StepReadings readings{};
@@ -170,7 +176,7 @@ void srl_measure(bool stages, bool list, const SrlState* states) {
             (void)normalize_weights(&predicted);
             resampled = needs_replacement(predicted) ? 1 : 0;
           }
-          srl_print("steps", "srl_step", s, k, "unknown", srl_mm(lines[i].lambda), srl_deg(lines[i].zeta), 11, &n,
+          srl_print("steps", "srl_step", s, k, "unknown", srl_mm(lines[i].lambda), srl_deg(lines[i].zeta), &n,
                     w.nonzero, result.replaced, resampled);
         }
       }
@@ -191,7 +197,7 @@ int run_srl(const char* mode, const char* path) {
       std::fprintf(stderr, "cycle_harness: cannot write %s\n", path);
       return 1;
     }
-    std::printf("phase function scenario state pose kind lambda_mm zeta_deg candidates in_lambda in_both exps "
+    std::printf("phase function scenario state pose kind lambda_mm zeta_deg tested in_lambda in_both exps "
                 "nonzero replaced\n");
     srl_measure(true, true, states);
     srl_measure(false, true, states);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include "localization_fixtures.hpp"
 #include "turf/localization.hpp"
@@ -123,6 +124,33 @@ TEST(Localization, LineReachIsTheLeastDifferenceWithTFour) {
 
 // weigh_line sums candidate by candidate over the cloud (weigh_line.cpp),
 // line_likelihood particle by particle: the same likelihoods to the bit.
+// weigh_line's likelihood of every particle against line_likelihood's of its
+// pose (every candidate), the filter left as it was: the count of non-zero
+// likelihoods compared, or -1 (with a failure) at the first that differs.
+int weigh_matches_line_likelihood(const LineReading& r, Fixture* fx) {
+  const ParticleFilter before = *fx->filter;
+  WeighResult w{};
+  const Status status = weigh_line(r, fx->filter.get(), fx->workspace.get(), &w);
+  *fx->filter = before;
+  if (status != Status::ok) {
+    ADD_FAILURE() << "weigh_line refused the reading";
+    return -1;
+  }
+  int nonzero = 0;
+  for (int i = 0; i < kParticleCount; ++i) {
+    likelihood_q31 one = 0;
+    const Pose& p = before.particles[i].pose;
+    if (line_likelihood(p, r, &one) != Status::ok || fx->workspace->likelihood[i] != one) {
+      ADD_FAILURE() << "particle " << i << " at (" << p.x << ", " << p.y << ") theta " << p.theta.bam << ": "
+                    << fx->workspace->likelihood[i] << " against " << one << " (kind " << static_cast<int>(r.kind)
+                    << ", lambda " << r.lambda << ", zeta " << r.zeta.bam << ")";
+      return -1;
+    }
+    nonzero += one != 0 ? 1 : 0;
+  }
+  return nonzero;
+}
+
 TEST(Localization, WeighLineGivesEachParticleItsLineLikelihood) {
   Fixture fx;
   ASSERT_EQ(init_uniform(21, kDefaultFilterParams, fx.filter.get()), Status::ok);
@@ -130,20 +158,72 @@ TEST(Localization, WeighLineGivesEachParticleItsLineLikelihood) {
   int nonzero = 0;
   for (int j = 0; j < kFieldLineCount; ++j) {
     for (LineKind kind : {LineKind::wall, LineKind::line, LineKind::unknown}) {
-      const LineReading r = exact_line_reading(truth, j, kind);
-      const ParticleFilter before = *fx.filter;
-      WeighResult w{};
-      ASSERT_EQ(weigh_line(r, fx.filter.get(), fx.workspace.get(), &w), Status::ok);
-      for (int i = 0; i < kParticleCount; ++i) {
-        likelihood_q31 one = 0;
-        ASSERT_EQ(line_likelihood(before.particles[i].pose, r, &one), Status::ok);
-        ASSERT_EQ(fx.workspace->likelihood[i], one) << "line " << j << " particle " << i;
-        nonzero += one != 0 ? 1 : 0;
-      }
-      *fx.filter = before;
+      const int n = weigh_matches_line_likelihood(exact_line_reading(truth, j, kind), &fx);
+      ASSERT_GE(n, 0) << "line " << j;
+      nonzero += n;
     }
   }
   EXPECT_GT(nonzero, 1000);  // the comparison saw real likelihoods, not only zeros
+}
+
+// weigh_line tests a sample strictly inside the walls against its window
+// only (line_kernel.hpp): samples on and 1/16 mm beside every edge its rows
+// depend on (the walls, the cut corners, the zones' x = -950, 0, 950), and
+// zeta + theta on and 1 unit beside every boundary of the foot classes,
+// against readings near and far, get the bits of all the candidates; so do
+// samples outside, which take every candidate.
+TEST(Localization, WeighLineWindowGivesTheBitsOfEveryCandidate) {
+  std::vector<Pose> at;
+  const std::int32_t xs[] = {-1400 * 16 - 1, -1400 * 16, -1400 * 16 + 1, -1200 * 16, -950 * 16 - 1, -950 * 16, -1,
+                             0, 300 * 16 + 7, 950 * 16 - 1, 950 * 16, 1400 * 16 - 1, 1400 * 16, 1500 * 16,
+                             1500 * 16 + 1, -1500 * 16};
+  const std::int32_t ys[] = {-900 * 16 - 1, -900 * 16, -900 * 16 + 1, -600 * 16, 0, 550 * 16 + 3, 900 * 16 - 1,
+                             900 * 16, 1000 * 16, 1000 * 16 + 1, -1000 * 16};
+  for (const std::int32_t x : xs) {
+    for (const std::int32_t y : ys) at.push_back(Pose{x, y, Angle{0}});
+  }
+  // On the cut corners' lines and the region's corners, and 1/16 mm either side (2 inside).
+  for (const std::int32_t sum : {2000 * 16, 2100 * 16}) {
+    for (const std::int32_t x : {1100 * 16, 1250 * 16, -1300 * 16}) {
+      for (const std::int32_t d : {-2, -1, 0, 1}) {
+        const std::int32_t y = sum - (x < 0 ? -x : x) + d;
+        at.push_back(Pose{x, y, Angle{0}});
+        at.push_back(Pose{x, -y, Angle{0}});
+      }
+    }
+  }
+  // zeta + theta: each class boundary (22.5 deg past a multiple of 45) and
+  // one unit either side, and each class's own direction.
+  std::vector<std::uint32_t> directions;
+  for (std::uint32_t k = 0; k < 8; ++k) {
+    for (const std::uint32_t d : {0xFFFFFFFFu, 0u, 1u}) directions.push_back((k << 29) + (1u << 28) + d);
+    directions.push_back(k << 29);
+  }
+  Fixture fx;
+  ASSERT_EQ(init_uniform(3, kDefaultFilterParams, fx.filter.get()), Status::ok);
+  std::int64_t compared = 0, nonzero = 0;
+  for (LineKind kind : {LineKind::wall, LineKind::line, LineKind::unknown}) {
+    for (const double lambda_mm : {0.0, 300.0, 1200.0, 2800.0, 4500.0}) {
+      for (const double zeta_deg : {-80.0, -30.0, 0.0, 45.0, 90.0}) {
+        const LineReading r{kind, q4(lambda_mm), angle_of(zeta_deg)};
+        std::size_t next = 0;
+        while (next < at.size() * directions.size()) {
+          for (int i = 0; i < kParticleCount; ++i, ++next) {
+            const std::size_t n = next % (at.size() * directions.size());
+            Pose p = at[n / directions.size()];
+            p.theta = Angle{directions[n % directions.size()]} - r.zeta;
+            fx.filter->particles[i] = Particle{p, kWeightTotal / kParticleCount};
+          }
+          const int n = weigh_matches_line_likelihood(r, &fx);
+          ASSERT_GE(n, 0) << "lambda " << lambda_mm << " mm, zeta " << zeta_deg << " deg";
+          compared += kParticleCount;
+          nonzero += n;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 200000);
+  EXPECT_GT(nonzero, compared / 20);  // real likelihoods, not only zeros
 }
 
 TEST(Localization, LandmarkLikelihoodPeaksAtTheTruth) {

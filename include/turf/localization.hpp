@@ -146,8 +146,7 @@ struct ParticleFilter {
 };
 
 // Scratch of the steps that need it (weigh, re-place): the caller owns it.
-// Its contents between steps mean nothing (weigh_line also keeps per-particle
-// terms in `poses` while it runs).
+// Its contents between steps mean nothing.
 struct FilterWorkspace {
   likelihood_q31 likelihood[kParticleCount];
   Pose poses[kParticleCount];

@@ -95,6 +95,17 @@ struct LineReachTable {
   LineReach r[kLineNoiseSteps + 1];
 };
 extern const LineReachTable kLineReach;
+// weigh_line's direction window (line_kernel.hpp) rests on two facts that
+// tables.cpp asserts: from any point inside the field every line is less than
+// kInFieldLineSteps of kLineNoise's steps away (the farthest: 2828 mm, a corner's
+// line from the opposite corner), and over those steps kLineReach's zeta reach
+// is at most kWindowZetaReach, 67.5 deg in 2^-20 turn.
+constexpr int kInFieldLineSteps = 178;
+constexpr std::uint32_t kWindowZetaReach = 3u << 16;
+// The window's "strictly inside the walls" for the cut corners: |x| + |y|
+// below this (1/16 mm), one unit short of 2000 mm, keeps the rounded diagonal
+// projection strictly inside the corners' rho (tables.cpp asserts it).
+constexpr std::int32_t kWindowCornerSumQ4 = 2000 * 16 - 1;
 
 // The field's eleven lines as the SRL weighs them (kFieldLines): line j is
 // u_p(x, y) = rho_j with u_p = y cos(kappa) - x sin(kappa) for one of the

@@ -331,4 +331,41 @@ static_assert(kSrlLines.cos[0] == kQ30One && kSrlLines.sin[0] == 0 && kSrlLines.
                   kSrlLines.sin[3] == kSrlLines.cos[3] && kSrlLines.cos[2] == kSrlLines.cos[3],
               "kSrlDirections are 0, 90, -45 and 45 deg");
 
+// The direction window's two facts (tables.hpp). A line's distance is linear
+// on each side of it, so over the field (a convex octagon) it is largest at
+// a vertex; the diagonal projections' rounding adds at most 1/16 mm.
+constexpr std::int32_t kFieldVerticesMm[8][2] = {{1400, 600},  {1100, 900},  {-1100, 900},  {-1400, 600},
+                                                 {-1400, -600}, {-1100, -900}, {1100, -900}, {1400, -600}};
+constexpr bool lines_near_every_field_point(const SrlLines& t) {
+  for (const SrlLine& l : t.line) {
+    const std::int64_t c = t.cos[l.direction], s = t.sin[l.direction];
+    for (const auto& v : kFieldVerticesMm) {
+      const std::int64_t u = round_shift(v[1] * kMmOne * c - v[0] * kMmOne * s, kQ30Shift);
+      const std::int64_t d = (u > l.rho ? u - l.rho : l.rho - u) + 1;
+      if (d >= (std::int64_t{kInFieldLineSteps} << kLineNoiseStepShift)) return false;
+    }
+  }
+  return true;
+}
+static_assert(lines_near_every_field_point(kSrlLines), "no line is kInFieldLineSteps steps from the field");
+constexpr bool zeta_reach_within_window(const LineReachTable& r) {
+  for (int k = 0; k < kInFieldLineSteps; ++k) {
+    if (r.r[k].zeta > kWindowZetaReach) return false;
+  }
+  return true;
+}
+static_assert(zeta_reach_within_window(kLineReach), "the zeta reach inside the field is at most 67.5 deg");
+constexpr bool corner_sum_strictly_inside(const SrlLines& t) {
+  const std::int64_t v = kWindowCornerSumQ4 - 1;  // the largest |x| + |y| the window takes
+  for (const SrlLine& l : t.line) {
+    if (l.direction < 2) continue;
+    const std::int64_t rho = l.rho < 0 ? -std::int64_t{l.rho} : l.rho;
+    if (round_shift(v * t.cos[l.direction], kQ30Shift) >= rho || -round_shift(-v * t.cos[l.direction], kQ30Shift) >= rho) {
+      return false;
+    }
+  }
+  return true;
+}
+static_assert(corner_sum_strictly_inside(kSrlLines), "inside kWindowCornerSumQ4 no corner's s is 0");
+
 }  // namespace turf

@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "likelihood_kernel.hpp"
+#include "turf/field.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "turf/tables.hpp"
@@ -58,17 +59,15 @@ inline bool make_context(const LineReading& r, LineContext* c) noexcept {
   return true;
 }
 
-// u_p of a pose for kSrlDirections' kappa = 0, 90, -45, 45 deg: y, -x and
-// (y + x) cos 45, (y - x) cos 45 (tables.cpp asserts the directions), the
-// general y cos - x sin without its zero and unit products: the same bits.
-struct Projections {
-  mm_q4 u[kLineDirections];
-};
-// x and y within kPoseLimit (< 2^21): the sums and products fit.
-inline Projections project(mm_q4 x, mm_q4 y) noexcept {
-  const q30 c = kSrlLines.cos[2];
-  return Projections{{y, -x, static_cast<mm_q4>(round_shift(std::int64_t{y + x} * c, kQ30Shift)),
-                      static_cast<mm_q4>(round_shift(std::int64_t{y - x} * c, kQ30Shift))}};
+// u_p of a position for kSrlDirections' kappa = 0, 90, -45, 45 deg: y, -x
+// and (y + x) cos 45, (y - x) cos 45 (tables.cpp asserts the directions),
+// the general y cos - x sin without its zero and unit products: the same
+// bits. x and y within kPoseLimit (< 2^21): the sums and products fit.
+inline mm_q4 project(std::int32_t direction, mm_q4 x, mm_q4 y) noexcept {
+  if (direction == 0) return y;
+  if (direction == 1) return -x;
+  const mm_q4 v = direction == 2 ? y + x : y - x;
+  return static_cast<mm_q4>(round_shift(std::int64_t{v} * kSrlLines.cos[2], kQ30Shift));
 }
 
 // A candidate `line` at signed distance s = rho_j - u_p from a pose whose
@@ -112,17 +111,91 @@ inline likelihood_q31 mixture(const LineContext& c, std::uint32_t sum) noexcept 
   return static_cast<likelihood_q31>((std::uint64_t{sum} * c.mixture_q32) >> 32);
 }
 
-// P(reading | pose) as a likelihood_q31.
+// Candidate `line`'s density at a position (x, y) within kPoseLimit with
+// zeta + theta `zeta_plus_theta` (zeta - zeta_j = zeta + theta - foot direction).
+inline std::uint32_t density_of(const LineContext& c, const SrlLine& line, mm_q4 x, mm_q4 y,
+                                Angle zeta_plus_theta) noexcept {
+  PairTerms t{};
+  const mm_q4 s = line.rho - project(line.direction, x, y);
+  return within_reach(c, line, s, zeta_plus_theta, &t) ? pair_gaussian(t) : 0;
+}
+
+// P(reading | pose) as a likelihood_q31, over every candidate.
 inline likelihood_q31 likelihood_of(const LineContext& c, const Pose& pose) noexcept {
-  const Projections p = project(clamp_to_pose_limit(pose.x), clamp_to_pose_limit(pose.y));
-  const Angle zeta_plus_theta = c.zeta + pose.theta;  // zeta - zeta_j = zeta + theta - foot direction
+  const mm_q4 x = clamp_to_pose_limit(pose.x), y = clamp_to_pose_limit(pose.y);
   std::uint32_t sum = 0;
-  for (int j = c.first; j < c.first + c.count; ++j) {
-    const SrlLine& line = kSrlLines.line[j];
-    PairTerms t{};
-    if (within_reach(c, line, line.rho - p.u[line.direction], zeta_plus_theta, &t)) sum += pair_gaussian(t);
-  }
+  for (int j = c.first; j < c.first + c.count; ++j) sum += density_of(c, kSrlLines.line[j], x, y, c.zeta + pose.theta);
   return mixture(c, sum);
+}
+
+// ------------------------------------------------------------------ the window
+//
+// zeta + theta of a sample lies within 22.5 deg of one of the eight multiples
+// of 45 deg, its foot class; a candidate's foot (eq. 4.3.10: foot_if_below
+// where s >= 0, else foot_if_above) is a multiple of 45 deg too. A foot two
+// classes or more from the sample's is 67.5 deg or more from its zeta +
+// theta; and from a sample inside the field no line is kInFieldLineSteps
+// 16-mm steps away or more, where the zeta reach is still at most 67.5 deg
+// (tables.hpp; tables.cpp asserts both): such a candidate is beyond reach.
+//
+// Strictly inside the walls (not on one) the sign of s is the same for every
+// wall wherever the sample is, and for each painted line and goal line (all
+// at a fixed x) the same within each of the four zones between them. So a
+// sample strictly inside needs only its window: the candidates whose foot,
+// from its zone, is within one class of its own (at most 7 of the 11, one to
+// three of the 8 walls), and gets the same bits as from all of them.
+constexpr int kFootClasses = 8;
+constexpr int kFootClassShift = 29;  // 45 deg = 2^29 binary angle units
+constexpr int kFieldZones = 4;       // x in [-1400, -950), [-950, 0), [0, 950), [950, 1400)
+constexpr std::int32_t kZoneStartsMm[kFieldZones] = {-1400, -950, 0, 950};
+
+// The foot class of a direction: the nearest multiple of 45 deg (ties up).
+inline int foot_class(Angle a) noexcept {
+  return static_cast<int>((a.bam + (1u << (kFootClassShift - 1))) >> kFootClassShift);
+}
+// Strictly inside the walls, for a position within kPoseLimit: the window
+// applies (the sums fit 32 bits; the cut corners' bound is one unit short so
+// that the rounded diagonal projections are strictly inside too).
+inline bool strictly_inside_walls(mm_q4 x, mm_q4 y) noexcept {
+  const mm_q4 ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+  return ax < kFieldHalfLengthMm * kMmOne && ay < kFieldHalfWidthMm * kMmOne && ax + ay < kWindowCornerSumQ4;
+}
+// The zone of an x strictly inside the walls.
+inline int field_zone(mm_q4 x) noexcept {
+  int zone = 0;
+  for (int k = 1; k < kFieldZones; ++k) zone += x >= kZoneStartsMm[k] * kMmOne ? 1 : 0;
+  return zone;
+}
+// The foot class line j has from every sample strictly inside the walls in
+// `zone`: the sign of s at a point in it (its start plus 100 mm, y = 0).
+inline int zone_foot_class(const SrlLine& line, int zone) noexcept {
+  const mm_q4 s = line.rho - project(line.direction, (kZoneStartsMm[zone] + 100) * kMmOne, 0);
+  return foot_class(s >= 0 ? line.foot_if_below : line.foot_if_above);
+}
+
+// The reading's candidates as a sample tests them: row zone * 8 + class for a
+// sample strictly inside the walls, kAllRow (all of them) for any other.
+constexpr int kAllRow = kFieldZones * kFootClasses;
+struct CandidateWindows {
+  std::uint8_t count[kAllRow + 1];
+  std::uint8_t line[kAllRow + 1][kFieldLineCount];
+};
+inline void add_to_window(CandidateWindows* w, int row, int j) noexcept {
+  w->line[row][w->count[row]++] = static_cast<std::uint8_t>(j);
+}
+inline void make_windows(const LineContext& c, CandidateWindows* w) noexcept {
+  for (int row = 0; row <= kAllRow; ++row) w->count[row] = 0;
+  for (int j = c.first; j < c.first + c.count; ++j) {
+    add_to_window(w, kAllRow, j);
+    for (int zone = 0; zone < kFieldZones; ++zone) {
+      const int foot = zone_foot_class(kSrlLines.line[j], zone);
+      for (int d = -1; d <= 1; ++d) add_to_window(w, zone * kFootClasses + ((foot + d) & (kFootClasses - 1)), j);
+    }
+  }
+}
+// The row of a sample at (x, y) within kPoseLimit with zeta + theta `zeta_plus_theta`.
+inline int window_row(mm_q4 x, mm_q4 y, Angle zeta_plus_theta) noexcept {
+  return strictly_inside_walls(x, y) ? field_zone(x) * kFootClasses + foot_class(zeta_plus_theta) : kAllRow;
 }
 
 }  // namespace line_kernel
