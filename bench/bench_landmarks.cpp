@@ -7,6 +7,9 @@
 //   ref_extract_landmarks  ref::extract_landmarks (flood fill, the same pair
 //                          rules, the geometry in double; the height rule)
 //   find_colour_blobs      the first stage alone, core and reference
+//   pair_landmarks         the second alone: the frame's blobs paired along
+//                          its image tilt
+//   measure_landmark       the third alone: each of the frame's pairs measured
 // Per iteration every frame once; "per_frame" is the time of one. Target
 // cycles come from `make cycles` (bench/landmarks_cycles).
 #include <benchmark/benchmark.h>
@@ -31,6 +34,10 @@ struct CorpusFrame {
   CameraModel model;
   CameraTransform transform;
   ref::Transform exact;  // the reference's transform of the same reading
+  // The core's stages' inputs: the blobs, the image tilt, the pairs before measurement.
+  ColourBlobs blobs;
+  Angle phi;
+  LandmarkSightings pairs;
 };
 
 struct Corpus {
@@ -56,6 +63,9 @@ const Corpus& corpus() {
       if (found.count == 0) return true;
       auto cf = std::make_unique<CorpusFrame>();
       if (ref::camera_transform(kErs1100, f.head(), f.legs, &cf->exact) != Status::ok) return false;
+      cf->blobs = step->result.blobs;
+      if (image_tilt(transform, &cf->phi) != Status::ok) return false;
+      if (pair_landmarks(cf->blobs, cf->phi, &cf->pairs) != Status::ok) return false;
       cf->frame = f.frame;
       cf->kind = f.kind;
       cf->model = model;
@@ -123,5 +133,28 @@ void BM_landmarks_ref_find_colour_blobs(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_landmarks_ref_find_colour_blobs);
+
+// The second stage alone: the frame's blobs paired along its image tilt.
+void BM_landmarks_pair_landmarks(benchmark::State& state) {
+  auto sightings = std::make_unique<LandmarkSightings>();
+  time_landmarks(state, [&](const CorpusFrame& f) {
+    benchmark::DoNotOptimize(pair_landmarks(f.blobs, f.phi, sightings.get()));
+    benchmark::DoNotOptimize(sightings->count);
+  });
+}
+BENCHMARK(BM_landmarks_pair_landmarks);
+
+// The third alone: each of the frame's pairs measured (on a copy of them).
+void BM_landmarks_measure_landmark(benchmark::State& state) {
+  auto pairs = std::make_unique<LandmarkSightings>();
+  time_landmarks(state, [&](const CorpusFrame& f) {
+    *pairs = f.pairs;
+    for (std::int32_t i = 0; i < pairs->count; ++i) {
+      benchmark::DoNotOptimize(measure_landmark(f.transform, f.model, &pairs->sightings[i]));
+    }
+    benchmark::DoNotOptimize(pairs->sightings[0].reading.distance);
+  });
+}
+BENCHMARK(BM_landmarks_measure_landmark);
 
 }  // namespace

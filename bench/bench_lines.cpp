@@ -37,6 +37,7 @@ struct CorpusFrame {
   int segments = 0;
   LineSegment segment[kPolarities];
   LineObservation observation[kPolarities];
+  LineResult result;  // extract_lines' (pair_edges' input)
 };
 
 // The frames and their edge points in every form, made once.
@@ -55,6 +56,7 @@ const Corpus& corpus() {
     Corpus out;
     auto scratch = std::make_unique<EdgeWorkspace>();
     auto hough = std::make_unique<HoughWorkspace>();
+    auto lines = std::make_unique<LineWorkspace>();
     const auto keep = [&](std::uint32_t, const bench::PackedFrame& f, const CameraModel& model,
                           const CameraTransform& transform) {
       auto cf = std::make_unique<CorpusFrame>();
@@ -74,6 +76,9 @@ const Corpus& corpus() {
           return false;
         }
         ++cf->segments;
+      }
+      if (extract_lines(f.frame, transform, model, kDefaultLineParams, lines.get(), &cf->result) != Status::ok) {
+        return false;
       }
       cf->frame = f.frame;
       cf->model = model;
@@ -188,6 +193,16 @@ void BM_lines_classify_band(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_lines_classify_band);
+
+// The painted pair of a frame's segments (docs/lines.md, "One reading a painted line").
+void BM_lines_pair_edges(benchmark::State& state) {
+  PaintedLine painted{};
+  time_lines(state, [&](const CorpusFrame& f) {
+    benchmark::DoNotOptimize(pair_edges(f.result, &painted));
+    benchmark::DoNotOptimize(painted.paired);
+  });
+}
+BENCHMARK(BM_lines_pair_edges);
 
 void BM_lines_hough_transform(benchmark::State& state) {
   const Corpus& c = corpus();

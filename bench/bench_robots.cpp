@@ -9,6 +9,8 @@
 //   find_stickers   the core's planes          -> the robots' blobs and centres
 //   search_foot     the core's planes, blobs   -> the 41 searches of each blob
 //                   and phi (image_tilt)
+//   observe_foot    the core's searches        -> each robot's foot on the
+//                   (the reference's own)         field
 // and the whole step: turf::extract_robots against the reference's three
 // stages in a row (median, stickers, a search per blob the reference finds;
 // the observation, ~1 % of the core's step, is left out). Per iteration
@@ -40,6 +42,11 @@ struct CorpusFrame {
   double phi_deg;      // the same, for the reference
   RobotPlanes planes;  // the core's median
   StickerBlobs blobs;  // the core's stickers
+  FootSearch searches[kMaxRobots];  // the core's search of each blob
+  // The reference's search of each of the core's blobs and its transform, for its observation.
+  ref::SearchD ref_searches[kMaxRobots];
+  ref::Transform exact;
+  CameraKind kind;
 };
 
 struct Corpus {
@@ -68,10 +75,21 @@ const Corpus& corpus() {
         std::fprintf(stderr, "%s: frame %u: no image tilt\n", kPackPath, i);
         return false;
       }
+      for (int b = 0; b < cf->blobs.count; ++b) {
+        const StickerBlob& blob = cf->blobs.blobs[b];
+        if (search_foot(f.frame, cf->planes, blob, cf->phi, &cf->searches[b]) != Status::ok) return false;
+      }
+      if (ref::camera_transform(kErs1100, f.head(), f.legs, &cf->exact) != Status::ok) return false;
+      cf->kind = f.kind;
       cf->frame = f.frame;
       cf->phi_deg = cf->phi.signed_bam() * (360.0 / 4294967296.0);
       out.searches += cf->blobs.count;
       out.ref_planes.push_back(ref::from_core(cf->planes));
+      for (int b = 0; b < cf->blobs.count; ++b) {
+        const StickerBlob& blob = cf->blobs.blobs[b];
+        cf->ref_searches[b] =
+            ref::search_foot(f.frame, out.ref_planes.back(), blob.centre_x / 256.0, blob.centre_y / 256.0, cf->phi_deg);
+      }
       out.frames.push_back(std::move(cf));
       return true;
     };
@@ -160,6 +178,39 @@ void BM_robots_search_foot(benchmark::State& state) {
   finish(state, c, true);
 }
 BENCHMARK(BM_robots_search_foot);
+
+// `step(frame, i)` on each robot i of every frame, with the per-search counter.
+template <typename RobotStep>
+void time_robots(benchmark::State& state, RobotStep step) {
+  const Corpus& c = corpus();
+  if (!start(state, c)) return;
+  for (auto _ : state) {
+    for (const auto& f : c.frames) {
+      for (int i = 0; i < f->blobs.count; ++i) step(*f, i);
+    }
+  }
+  finish(state, c, true);
+}
+
+// The observation alone: each of the frame's searches through the camera
+// geometry (sec. 3.5, the default rule).
+void BM_robots_observe_foot(benchmark::State& state) {
+  RobotObservation o{};
+  time_robots(state, [&](const CorpusFrame& f, int i) {
+    benchmark::DoNotOptimize(observe_foot(f.searches[i], kDefaultFootRule, f.transform, f.model, &o));
+    benchmark::DoNotOptimize(o.status);
+  });
+}
+BENCHMARK(BM_robots_observe_foot);
+
+void BM_robots_ref_observe_foot(benchmark::State& state) {
+  time_robots(state, [](const CorpusFrame& f, int i) {
+    const ref::FootObservationD o =
+        ref::observe_foot(f.ref_searches[i], kDefaultFootRule, f.exact, kErs1100Camera, f.kind);
+    benchmark::DoNotOptimize(o.distance_mm);
+  });
+}
+BENCHMARK(BM_robots_ref_observe_foot);
 
 void BM_robots_ref_search_foot(benchmark::State& state) {
   const Corpus& c = corpus();

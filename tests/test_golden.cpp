@@ -332,8 +332,8 @@ const Golden kGolden[] = {
     {"extract_lines", digest_lines, 0x0a5d24e0fadac3efull},
     {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
     {"extract_landmarks", digest_landmarks, 0x5782dea0b919ec47ull},
-    {"srl", digest_srl, 0xa5fd6a0d2fcf4d4cull},
-    {"process_frame", digest_process_frame, 0xcbbbf1e377ca1a0cull},
+    {"srl", digest_srl, 0x81916f9f21fe4feeull},
+    {"process_frame", digest_process_frame, 0x1c4850c85d33d491ull},
 };
 
 // The corpus frames the extract_lines digest is over.

@@ -185,6 +185,9 @@ constexpr bool line_noise_steps_small(const LineNoiseTable& t) {
 // The field's lines for the SRL: kFieldLines' kappas are 0, 90, -45 and 45 deg.
 constexpr Angle kSrlDirections[kLineDirections] = {angle_from_deg(0), angle_from_deg(90), angle_from_deg(-45),
                                                   angle_from_deg(45)};
+// The field's eight vertices (mm): the walls' corners where the cut corners meet them.
+constexpr std::int32_t kFieldVerticesMm[8][2] = {{1400, 600},  {1100, 900},  {-1100, 900},  {-1400, 600},
+                                                 {-1400, -600}, {-1100, -900}, {1100, -900}, {1400, -600}};
 // The part of each line inside the field (mm), in kFieldLines' order.
 constexpr std::int32_t kSrlSegmentsMm[kFieldLineCount][4] = {
     {-1100, 900, 1100, 900},    // touch line 1: y = 900
@@ -322,6 +325,18 @@ constexpr bool landmarks_beyond_touch_lines() {
   return true;
 }
 static_assert(landmarks_beyond_touch_lines(), "the landmarks stand beyond the touch lines");
+// draw_kernel::kLandmarkDrawReach: every field vertex (the farthest points of
+// the convex field) is within 8 m of every landmark.
+constexpr bool field_within_draw_reach() {
+  for (const Landmark& l : kLandmarks) {
+    for (const auto& v : kFieldVerticesMm) {
+      const std::int64_t dx = v[0] - l.x / 65536, dy = v[1] - l.y / 65536;
+      if (dx * dx + dy * dy >= 8000 * 8000) return false;
+    }
+  }
+  return true;
+}
+static_assert(field_within_draw_reach(), "every field point is within 8 m of every landmark");
 
 constexpr SrlLines kSrlLines = make_srl_lines();
 static_assert(srl_lines_consistent(kSrlLines), "kSrlLines matches kFieldLines");
@@ -334,8 +349,6 @@ static_assert(kSrlLines.cos[0] == kQ30One && kSrlLines.sin[0] == 0 && kSrlLines.
 // The direction window's two facts (tables.hpp). A line's distance is linear
 // on each side of it, so over the field (a convex octagon) it is largest at
 // a vertex; the diagonal projections' rounding adds at most 1/16 mm.
-constexpr std::int32_t kFieldVerticesMm[8][2] = {{1400, 600},  {1100, 900},  {-1100, 900},  {-1400, 600},
-                                                 {-1400, -600}, {-1100, -900}, {1100, -900}, {1400, -600}};
 constexpr bool lines_near_every_field_point(const SrlLines& t) {
   for (const SrlLine& l : t.line) {
     const std::int64_t c = t.cos[l.direction], s = t.sin[l.direction];

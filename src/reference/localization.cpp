@@ -77,11 +77,20 @@ PoseD move(const PoseD& p, const OdometryD& d) {
   return PoseD{p.x + d.dx * s + d.dy * c, p.y - d.dx * c + d.dy * s, p.theta + d.dtheta};
 }
 
+// sin and cos in q12 (times 4096, whole) of the nearest of 2,048 directions
+// to `deg` (ties up): libm's, rounded.
+struct GridSinCosD {
+  double sin, cos;
+};
+GridSinCosD grid_sincos(double deg) {
+  const double k = std::fmod(round_half_up(bam_of(deg) / 2097152.0), 2048.0);
+  const double a = k * (kPi / 1024.0);
+  return GridSinCosD{std::round(4096.0 * std::sin(a)), std::round(4096.0 * std::cos(a))};
+}
+
 PoseD move_on_grid(const PoseD& p, const OdometryD& d) {
-  // theta to the nearest of 2,048 directions (ties up), sin and cos rounded to q12.
-  const double k = std::fmod(round_half_up(bam_of(p.theta) / 2097152.0), 2048.0);
-  const double s = std::round(4096.0 * std::sin(k * (kPi / 1024.0)));
-  const double c = std::round(4096.0 * std::cos(k * (kPi / 1024.0)));
+  const GridSinCosD g = grid_sincos(p.theta);
+  const double s = g.sin, c = g.cos;
   const double dx = d.dx * kQ4, dy = d.dy * kQ4;  // whole 1/16 mm: every product and sum below is exact
   return PoseD{p.x + round_half_up((dx * s + dy * c) / 4096.0) / kQ4,
                p.y + round_half_up((dy * s - dx * c) / 4096.0) / kQ4, p.theta + d.dtheta};
@@ -260,8 +269,9 @@ bool draw_from_line(const LineReadingD& r, int attempts, Rng* rng, PoseD* out) {
     const double py = seg.from_y / kQ4 + t * (seg.to_y - seg.from_y) / kQ4;
     // A wall's robot is on the field's side, below the line (u < rho) where rho > 0.
     const bool below = j < 8 ? f.rho > 0 : (rng_next(rng) >> 31) != 0;
-    const double lambda = clamp(r.lambda + gauss(rng) * s.lambda, 0.0, kPoseLimitMm);
-    const double zeta = r.zeta + gauss(rng) * s.zeta;
+    const StepNoise n = step_noise(rng);  // n_x for lambda, n_y for zeta
+    const double lambda = clamp(r.lambda + n.n_x / 4096.0 * s.lambda, 0.0, kPoseLimitMm);
+    const double zeta = r.zeta + n.n_y / 4096.0 * s.zeta;
     const double k = rad(deg_of(f.kappa)), side = below ? -1.0 : 1.0;
     // u = y cos(kappa) - x sin(kappa) grows along (-sin kappa, cos kappa).
     const double x = px - side * lambda * std::sin(k), y = py + side * lambda * std::cos(k);
@@ -295,9 +305,13 @@ bool draw_from_landmark(const LandmarkReadingD& r, const FilterParams& params, i
   if (l.y < 0) start = -start - span;
   for (int a = 0; a < attempts; ++a) {
     const double from_landmark = start + rng_next(rng) / kTwo32 * span;
-    const double d = clamp(r.distance + gauss(rng) * sd, 0.0, kPoseLimitMm);
-    const double bearing = r.bearing + gauss(rng) * sb;
-    const double x = l.x / kQ16 + d * std::cos(rad(from_landmark)), y = l.y / kQ16 + d * std::sin(rad(from_landmark));
+    const StepNoise n = step_noise(rng);  // n_x for the distance, n_y for the bearing
+    const double d = clamp(r.distance + n.n_x / 4096.0 * sd, 0.0, 8000.0);  // beyond 8 m: outside the field
+    const double bearing = r.bearing + n.n_y / 4096.0 * sb;
+    // On predict's grid, rounded to 1/16 mm.
+    const GridSinCosD g = grid_sincos(from_landmark);
+    const double x = l.x / kQ16 + round_half_up(d * kQ4 * g.cos / 4096.0) / kQ4;
+    const double y = l.y / kQ16 + round_half_up(d * kQ4 * g.sin / 4096.0) / kQ4;
     if (!inside_field(x, y)) continue;
     *out = PoseD{x, y, from_landmark + 180.0 - bearing};  // the landmark at theta + bearing
     return true;

@@ -170,13 +170,16 @@ EstimateD estimate(const std::vector<PoseD>& poses, const std::vector<double>& w
 // localization.hpp's draw_from_line / draw_from_landmark in double, with the
 // core's generator's outputs in the core's order (each attempt: the line
 // (rng_below's rule, floor(u count / 2^32)), the point's fraction u / 2^32,
-// for a painted line the side (the top bit), the deviates of lambda and zeta
-// (gauss_q12 / 4096) with eq. 4.3.12-4.3.13's sds at the read lambda, or at
+// for a painted line the side (the top bit), one output for the deviates of
+// lambda and zeta (step_noise's n_x and n_y / 4096) with eq.
+// 4.3.12-4.3.13's sds at the read lambda, or at
 // 4096 mm beyond it as the core's table (line_noise: "clamped beyond"); for a
-// landmark the direction from it, uniform over the half circle towards the
-// field, toward - 90 deg + floor(u / 2) / 2^32 turn with toward = -90 deg for
-// a landmark at y > 0 and +90 deg otherwise, then the deviates of distance
-// and bearing). false when `attempts` draws all fell outside the field.
+// landmark the direction from it, uniform over the arc that can reach the
+// field (u / 2^32 of it), then one output for the deviates of the distance
+// and the bearing (step_noise's n_x and n_y / 4096), the distance clamped to
+// 8 m and the point on predict's grid (the nearest of 2,048 directions, sin
+// and cos rounded to 1/4096), rounded to 1/16 mm). false when `attempts`
+// draws all fell outside the field.
 bool draw_from_line(const LineReadingD& reading, int attempts, Rng* rng, PoseD* out);
 bool draw_from_landmark(const LandmarkReadingD& reading, const FilterParams& params, int attempts, Rng* rng,
                         PoseD* out);

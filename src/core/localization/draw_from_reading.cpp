@@ -3,9 +3,10 @@
 // field, with the reading's noise.
 #include <cstdint>
 
-#include "core/numerics/fine_trig.hpp"
+#include "core/numerics/grid_trig.hpp"
 #include "draw_kernel.hpp"
 #include "line_kernel.hpp"
+#include "random_kernel.hpp"
 #include "turf/field.hpp"
 #include "turf/localization.hpp"
 #include "turf/tables.hpp"
@@ -32,17 +33,19 @@ Status draw_line(const LineDraw& draw, std::int32_t attempts, Rng* rng, Pose* ou
   const std::int32_t first = draw.first, count = draw.count;
   for (std::int32_t a = 0; a < attempts; ++a) {
     // The draws, in this order: the line, the point on it, the side (painted
-    // lines only), the noise of lambda, the noise of zeta.
+    // lines only), then one output for the noise of lambda and of zeta
+    // (step_noise's n_x and n_y).
     const std::int32_t j = first + static_cast<std::int32_t>(rng_below(rng, static_cast<std::uint32_t>(count)));
     const SrlLine& line = kSrlLines.line[j];
     const std::uint32_t t = rng_next(rng);
     const mm_q4 px = along(line.from_x, line.to_x, t), py = along(line.from_y, line.to_y, t);
     // Below the line (u < rho) is the field's centre's side of a wall (rho != 0 for every wall).
     const bool below = j < line_kernel::kWallCount ? line.rho > 0 : (rng_next(rng) >> 31) != 0;
-    std::int64_t lambda = reading.lambda + scaled(gauss_q12(rng), sigma.lambda_q4);
+    const StepNoise n = random_kernel::step_noise(rng);
+    std::int64_t lambda = reading.lambda + scaled(n.n_x, sigma.lambda_q4);
     if (lambda < 0) lambda = 0;
     if (lambda > kPoseLimit) lambda = kPoseLimit;
-    const Angle zeta = reading.zeta + Angle{static_cast<std::uint32_t>(scaled(gauss_q12(rng), sigma.zeta_bam))};
+    const Angle zeta = reading.zeta + Angle{static_cast<std::uint32_t>(scaled(n.n_y, sigma.zeta_bam))};
     // u grows along n = (-sin kappa, cos kappa): the robot is lambda against n
     // below the line, along it above; its foot direction kappa +- 90 deg.
     const std::int64_t nx = -std::int64_t{kSrlLines.sin[line.direction]}, ny = kSrlLines.cos[line.direction];
@@ -66,7 +69,7 @@ void landmark_arc(const landmark_kernel::LandmarkContext& c, std::int64_t sigma_
   // a draw can put inside the field, so drawing in it and dropping what falls
   // outside gives the half circle's samples with fewer attempts (the corner
   // landmarks lose about half of it). A draw's distance is within 3.5 sds of
-  // the read one (gauss_q12); r_min takes 4.
+  // the read one (step_noise: 3.29); r_min takes 4.
   const std::int64_t near = c.distance - 4 * sigma_d;  // capped at kPoseLimit (the field is far nearer)
   const std::int64_t r_min = near < kPoseLimit ? near : kPoseLimit;
   const std::int32_t lx = c.x < 0 ? -c.x : c.x;
@@ -98,17 +101,22 @@ Status draw_landmark(const LandmarkDraw& draw, std::int32_t attempts, Rng* rng, 
   const std::int64_t sigma_d = draw.sigma_distance, sigma_b = draw.sigma_bearing;
   for (std::int32_t a = 0; a < attempts; ++a) {
     // The draws: the direction from the landmark (uniform over the arc that
-    // can reach the field, landmark_arc), the noise of the distance, of the
-    // bearing.
-    const auto along = static_cast<std::uint32_t>((std::uint64_t{rng_next(rng)} * draw.arc_span) >> 32);
+    // can reach the field, landmark_arc), then one output for the noise of
+    // the distance and of the bearing (step_noise's n_x and n_y).
+    const auto along = static_cast<std::uint32_t>((std::uint64_t{random_kernel::next(rng)} * draw.arc_span) >> 32);
     const Angle from_landmark = draw.arc_start + Angle{along};
-    std::int64_t d = c.distance + scaled(gauss_q12(rng), sigma_d);
+    const StepNoise n = random_kernel::step_noise(rng);
+    std::int64_t d = c.distance + scaled(n.n_x, sigma_d);
     if (d < 0) d = 0;
-    if (d > kPoseLimit) d = kPoseLimit;
-    const Angle bearing = c.bearing + Angle{static_cast<std::uint32_t>(scaled(gauss_q12(rng), sigma_b))};
-    const SinCos sc = fine_trig::sincos(from_landmark);
-    const auto x = static_cast<mm_q4>(c.x + round_shift(d * sc.cos, kQ30Shift));
-    const auto y = static_cast<mm_q4>(c.y + round_shift(d * sc.sin, kQ30Shift));
+    if (d > kLandmarkDrawReach) d = kLandmarkDrawReach;  // beyond it no point is inside the field
+    const Angle bearing = c.bearing + Angle{static_cast<std::uint32_t>(scaled(n.n_y, sigma_b))};
+    // The point on the grid of predict's rotations (grid_trig: the nearest of
+    // 2,048 directions, q12): at most 5 mm across at 3.3 m, the farthest a
+    // field point is from a landmark, against the bearing noise's 115 mm.
+    const grid_trig::SinCosQ12 sc = grid_trig::sincos(from_landmark);
+    const auto dq = static_cast<std::int32_t>(d);  // <= 2^17: the products fit 32 bits
+    const mm_q4 x = c.x + round_shift32(dq * sc.cos, kQ12Shift);
+    const mm_q4 y = c.y + round_shift32(dq * sc.sin, kQ12Shift);
     if (!inside_field(x, y)) continue;
     // The landmark is seen in the direction from_landmark + 180 deg = theta + bearing.
     *out = Pose{x, y, from_landmark + kAngleHalfTurn - bearing};
