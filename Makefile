@@ -262,6 +262,11 @@ build/host/pack_frames: build/host/bench/pack_frames.o $(HOST_LIBS_host)
 build/corpus.pack: build/host/pack_frames build/corpus/index.json
 	build/host/pack_frames build/corpus $@
 -include $(patsubst %.o,%.d,$(call objs,mipsel,$(CYCLE_HARNESS_SRC))) build/host/bench/pack_frames.d
+# The fast Hough's study (docs/performance.md, "The fast Hough"): how often a
+# direction-windowed vote keeps the full Hough's readings.
+build/host/hough_window_study: build/host/bench/hough_window_study.o build/host/libturf.a
+	$(CXX_host) -o $@ $^
+-include build/host/bench/hough_window_study.d
 
 # FUNCTION:STRIDE: each numerics function over its test grid (isqrt32's has
 # 1.5 M points: every 8th is enough for a median of a near-constant cost).

@@ -111,7 +111,7 @@ Status draw_landmark(const LandmarkDraw& draw, std::int32_t attempts, Rng* rng, 
     if (d > kLandmarkDrawReach) d = kLandmarkDrawReach;  // beyond it no point is inside the field
     const Angle bearing = c.bearing + Angle{static_cast<std::uint32_t>(scaled(n.n_y, sigma_b))};
     // The point on the grid of predict's rotations (grid_trig: the nearest of
-    // 2,048 directions, q12): at most 5 mm across at 3.3 m, the farthest a
+    // 2,048 directions, q12): at most 5.1 mm across at 3.3 m, the farthest a
     // field point is from a landmark, against the bearing noise's 115 mm.
     const grid_trig::SinCosQ12 sc = grid_trig::sincos(from_landmark);
     const auto dq = static_cast<std::int32_t>(d);  // <= 2^17: the products fit 32 bits

@@ -27,7 +27,7 @@ inline bool prepare_line(const LineReading& reading, LineDraw* out) noexcept {
   out->sigma = likelihood::line_sigma_at(reading.lambda);
   return true;
 }
-// draw_from_line's draws; attempts in 1 .. kMaxDrawAttempts.
+// draw_from_line's draws; attempts in 1 .. kMaxDrawAttempts, rng not null.
 Status draw_line(const LineDraw& draw, std::int32_t attempts, Rng* rng, Pose* out) noexcept;
 
 struct LandmarkDraw {
