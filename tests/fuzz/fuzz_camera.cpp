@@ -14,6 +14,45 @@
 #include "reference/camera_geometry.hpp"
 #include "turf/camera.hpp"
 
+namespace {
+
+// Image points, inside the image and a little beyond: ground_point's
+// statuses, and its field point against the reference's.
+void check_ground_points(turf::fuzz::Input* input, const turf::CameraTransform& t, const turf::CameraModel& model,
+                         const turf::ref::Transform& exact, const turf::CameraConstants& constants,
+                         turf::CameraKind kind, bool ers1100) {
+  using namespace turf;
+  using fuzz::is_one_of;
+  fuzz::Input& in = *input;
+  for (int k = 0; k < 4 && in.left() > 0; ++k) {
+    const subpx_q8 x = in.in(-512, 88 * 256 + 512), y = in.in(-512, 60 * 256 + 512);
+    GroundPoint g{0x11111111, 0x22222222};
+    const Status gs = ground_point(t, model, x, y, &g);
+    FUZZ_CHECK(is_one_of(gs, {Status::ok, Status::outside_image, Status::camera_below_ground, Status::ray_parallel,
+                              Status::behind_camera, Status::overflow}));
+    if (gs != Status::ok) {
+      FUZZ_CHECK(g.x == 0x11111111 && g.y == 0x22222222);
+      continue;
+    }
+    double gx = 0, gy = 0;
+    const Status gr = ref::ground_point(exact, constants, kind, x / 256.0, y / 256.0, &gx, &gy);
+    // Beyond 3 m the error grows as r^2 (finding 7 of docs/reliability.md), by
+    // a bound derived for the ERS-1100's field of view only, from t31..t33
+    // within 16 * 2^-30 of the exact values; the bound is linear in that error,
+    // so where the fuzzer's raw state makes them farther off it scales with
+    // the largest (finding 13).
+    const double range = std::hypot(gx, gy);
+    double premise = 16.0;
+    for (int a = 0; a < 3; ++a) premise = std::fmax(premise, std::fabs(t.r[2][a] - exact.t[2][a] * 0x1p30));
+    if (gr == Status::ok && (range <= 3000.0 || ers1100)) {
+      FUZZ_CHECK(std::hypot(g.x / 16.0 - gx, g.y / 16.0 - gy) <=
+                 0.1 + ref::ground_point_far_error_mm(range, exact.t[2][3]) * premise / 16.0);
+    }
+  }
+}
+
+}  // namespace
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace turf;
   using fuzz::is_one_of;
@@ -70,27 +109,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(phi.bam == 0x12345678u);
   }
 
-  // Image points: inside the image and a little beyond.
-  for (int k = 0; k < 4 && in.left() > 0; ++k) {
-    const subpx_q8 x = in.in(-512, 88 * 256 + 512), y = in.in(-512, 60 * 256 + 512);
-    GroundPoint g{0x11111111, 0x22222222};
-    const Status gs = ground_point(t, model, x, y, &g);
-    FUZZ_CHECK(is_one_of(gs, {Status::ok, Status::outside_image, Status::camera_below_ground, Status::ray_parallel,
-                              Status::behind_camera, Status::overflow}));
-    if (gs != Status::ok) {
-      FUZZ_CHECK(g.x == 0x11111111 && g.y == 0x22222222);
-      continue;
-    }
-    double gx = 0, gy = 0;
-    const Status gr = ref::ground_point(exact, constants, kind, x / 256.0, y / 256.0, &gx, &gy);
-    // Beyond 3 m the error grows as r^2 (finding 7 of docs/reliability.md), by
-    // a bound derived for the ERS-1100's field of view only.
-    const double range = std::hypot(gx, gy);
-    if (gr == Status::ok && (range <= 3000.0 || ers1100)) {
-      FUZZ_CHECK(std::hypot(g.x / 16.0 - gx, g.y / 16.0 - gy) <=
-                 0.1 + ref::ground_point_far_error_mm(range, exact.t[2][3]));
-    }
-  }
+  check_ground_points(&in, t, model, exact, constants, kind, ers1100);
   FUZZ_CHECK(image_tilt(t, nullptr) == Status::invalid_argument);
   return 0;
 }

@@ -87,7 +87,13 @@ void check_weigh(Status s, const WeighResult& w, std::uint64_t sum_before, bool 
   FUZZ_CHECK(w.nonzero >= 0 && w.nonzero <= kParticleCount);
   const std::uint64_t sum = weight_sum();
   if (w.nonzero == 0 || sum_before == 0) {
-    FUZZ_CHECK(sum == sum_before);
+    // The weights stay, but for a sum above 2^32 (a caller's, or one a reset
+    // raised: finding 13), which every weight's same shift brings below it.
+    int shift = 0;
+    while ((sum_before >> shift) > 0xFFFFFFFFu) ++shift;
+    for (int i = 0; i < kParticleCount; ++i) {
+      FUZZ_CHECK(g_filter.particles[i].weight == g_before.particles[i].weight >> shift);
+    }
   } else {
     FUZZ_CHECK(sum >= (1u << 30) && sum < (1u << 31));
   }
