@@ -47,11 +47,11 @@ constexpr mm_q4 clamp_to_pose_limit(mm_q4 v) noexcept {
 }
 
 // Particle weights: non-negative integers of which only the ratios matter.
-// Every step but a reset keeps their sum at most kWeightTotal (a reset gives
-// each re-placed sample the mean weight, which can raise the sum up to twice;
-// srl_step normalizes after it, and a weigh shifts every weight alike while
-// the sum is above 2^32); normalize_weights brings it to within 2
-// kParticleCount below kWeightTotal.
+// Every step but a reset keeps their sum at most kWeightTotal. A reset gives
+// each re-placed sample the mean weight, which can raise the sum up to twice
+// (readings no particle explains, one after another, can take it past 2^32;
+// a weigh then shifts every weight alike to bring it below).
+// normalize_weights brings it to within 2 kParticleCount below kWeightTotal.
 using weight_q31 = std::uint32_t;
 constexpr weight_q31 kWeightTotal = 0x80000000u;
 
