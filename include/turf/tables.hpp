@@ -107,6 +107,10 @@ constexpr std::uint32_t kWindowZetaReach = 3u << 16;
 // projection strictly inside the corners' rho (tables.cpp asserts it).
 constexpr std::int32_t kWindowCornerSumQ4 = 2000 * 16 - 1;
 
+// A landmark draw's distance is clamped to this: every point of the field is
+// nearer to every landmark (3.3 m at most; tables.cpp asserts it).
+constexpr std::int32_t kLandmarkDrawReachMm = 8000;
+
 // The field's eleven lines as the SRL weighs them (kFieldLines): line j is
 // u_p(x, y) = rho_j with u_p = y cos(kappa) - x sin(kappa) for one of the
 // kLineDirections distinct kappas p; the direction from a robot to its foot

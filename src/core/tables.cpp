@@ -325,18 +325,18 @@ constexpr bool landmarks_beyond_touch_lines() {
   return true;
 }
 static_assert(landmarks_beyond_touch_lines(), "the landmarks stand beyond the touch lines");
-// draw_kernel::kLandmarkDrawReach: every field vertex (the farthest points of
-// the convex field) is within 8 m of every landmark.
+// kLandmarkDrawReachMm: every field vertex (the farthest points of the
+// convex field) is within it of every landmark.
 constexpr bool field_within_draw_reach() {
   for (const Landmark& l : kLandmarks) {
     for (const auto& v : kFieldVerticesMm) {
       const std::int64_t dx = v[0] - l.x / 65536, dy = v[1] - l.y / 65536;
-      if (dx * dx + dy * dy >= 8000 * 8000) return false;
+      if (dx * dx + dy * dy >= std::int64_t{kLandmarkDrawReachMm} * kLandmarkDrawReachMm) return false;
     }
   }
   return true;
 }
-static_assert(field_within_draw_reach(), "every field point is within 8 m of every landmark");
+static_assert(field_within_draw_reach(), "every field point is within kLandmarkDrawReachMm of every landmark");
 
 constexpr SrlLines kSrlLines = make_srl_lines();
 static_assert(srl_lines_consistent(kSrlLines), "kSrlLines matches kFieldLines");
@@ -373,9 +373,9 @@ constexpr bool corner_sum_strictly_inside(const SrlLines& t) {
   for (const SrlLine& l : t.line) {
     if (l.direction < 2) continue;
     const std::int64_t rho = l.rho < 0 ? -std::int64_t{l.rho} : l.rho;
-    if (round_shift(v * t.cos[l.direction], kQ30Shift) >= rho || -round_shift(-v * t.cos[l.direction], kQ30Shift) >= rho) {
-      return false;
-    }
+    const std::int64_t up = round_shift(v * t.cos[l.direction], kQ30Shift);
+    const std::int64_t down = -round_shift(-v * t.cos[l.direction], kQ30Shift);
+    if (up >= rho || down >= rho) return false;
   }
   return true;
 }

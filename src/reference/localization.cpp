@@ -306,7 +306,7 @@ bool draw_from_landmark(const LandmarkReadingD& r, const FilterParams& params, i
   for (int a = 0; a < attempts; ++a) {
     const double from_landmark = start + rng_next(rng) / kTwo32 * span;
     const StepNoise n = step_noise(rng);  // n_x for the distance, n_y for the bearing
-    const double d = clamp(r.distance + n.n_x / 4096.0 * sd, 0.0, 8000.0);  // beyond 8 m: outside the field
+    const double d = clamp(r.distance + n.n_x / 4096.0 * sd, 0.0, kLandmarkDrawReachMm);  // beyond: outside the field
     const double bearing = r.bearing + n.n_y / 4096.0 * sb;
     // On predict's grid, rounded to 1/16 mm.
     const GridSinCosD g = grid_sincos(from_landmark);

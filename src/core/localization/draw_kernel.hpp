@@ -50,11 +50,10 @@ inline bool prepare_landmark(const LandmarkReading& reading, const FilterParams&
   landmark_arc(out->context, out->sigma_distance, out);
   return true;
 }
-// A drawn distance is clamped to kLandmarkDrawReach (8 m): every point of the
-// field is nearer to every landmark (3.3 m at most), so a point beyond is
-// outside the field whatever its direction, and the clamped distance times a
-// q12 sine fits 32 bits.
-constexpr std::int64_t kLandmarkDrawReach = 8000 * kMmOne;
+// A drawn distance is clamped to kLandmarkDrawReachMm (tables.hpp): a point
+// beyond is outside the field whatever its direction, and the clamped
+// distance times a q12 sine fits 32 bits.
+constexpr std::int64_t kLandmarkDrawReach = std::int64_t{kLandmarkDrawReachMm} * kMmOne;
 static_assert(kLandmarkDrawReach * 4096 < (std::int64_t{1} << 31), "the draw's products fit int32");
 // draw_from_landmark's draws; attempts in 1 .. kMaxDrawAttempts, rng not null.
 Status draw_landmark(const LandmarkDraw& draw, std::int32_t attempts, Rng* rng, Pose* out) noexcept;
