@@ -32,7 +32,7 @@ struct CorpusFrame {
   CameraTransform transform;
   FieldMask field;    // the core's
   EdgePoints points;  // the core's, with the default rules
-  HoughPeak peaks[kPolarities];
+  HoughPeak peaks[kPolarities];  // hough_transform_windowed's (the default)
   // The core's segments of the peaks and their observations (extract_lines' order).
   int segments = 0;
   LineSegment segment[kPolarities];
@@ -62,7 +62,7 @@ const Corpus& corpus() {
       auto cf = std::make_unique<CorpusFrame>();
       if (make_field_mask(f.frame, &cf->field) != Status::ok ||
           extract_edge_points(f.frame, cf->field, kDefaultLineParams, scratch.get(), &cf->points) != Status::ok ||
-          hough_transform(cf->points, hough.get(), cf->peaks) != Status::ok) {
+          hough_transform_windowed(f.frame, cf->points, hough.get(), cf->peaks) != Status::ok) {
         return false;
       }
       for (int p = 0; p < kPolarities; ++p) {
@@ -204,20 +204,37 @@ void BM_lines_pair_edges(benchmark::State& state) {
 }
 BENCHMARK(BM_lines_pair_edges);
 
-void BM_lines_hough_transform(benchmark::State& state) {
+// Either Hough over every frame's points.
+template <typename Hough>
+void time_hough(benchmark::State& state, Hough hough) {
   const Corpus& c = corpus();
   if (!start(state, c)) return;
   auto workspace = std::make_unique<HoughWorkspace>();
   HoughPeak peaks[kPolarities];
   for (auto _ : state) {
     for (const auto& f : c.frames) {
-      benchmark::DoNotOptimize(hough_transform(f->points, workspace.get(), peaks));
+      benchmark::DoNotOptimize(hough(*f, workspace.get(), peaks));
       benchmark::DoNotOptimize(peaks);
     }
   }
   finish(state, c);
 }
+
+// The thesis's Hough (HoughRule::full).
+void BM_lines_hough_transform(benchmark::State& state) {
+  time_hough(state, [](const CorpusFrame& f, HoughWorkspace* w, HoughPeak* peaks) {
+    return hough_transform(f.points, w, peaks);
+  });
+}
 BENCHMARK(BM_lines_hough_transform);
+
+// The default Hough (HoughRule::windowed), on the same points.
+void BM_lines_hough_transform_windowed(benchmark::State& state) {
+  time_hough(state, [](const CorpusFrame& f, HoughWorkspace* w, HoughPeak* peaks) {
+    return hough_transform_windowed(f.frame, f.points, w, peaks);
+  });
+}
+BENCHMARK(BM_lines_hough_transform_windowed);
 
 void BM_lines_extract_lines(benchmark::State& state) {
   auto workspace = std::make_unique<LineWorkspace>();

@@ -189,6 +189,9 @@ int main(int argc, char** argv) {
   auto points = std::make_unique<EdgePoints>();
   auto hough = std::make_unique<HoughWorkspace>();
   Tally t;
+  struct {
+    long cell = 0, reading = 0, frame = 0;
+  } core;
   for (std::uint32_t i = 0; i < pack.count(); i += static_cast<std::uint32_t>(stride)) {
     CameraModel model{};
     CameraTransform transform{};
@@ -204,7 +207,23 @@ int main(int argc, char** argv) {
     ++t.frames;
     t.points += points->count;
     study_frame(*points, full, transform, model, radius, &t);
+    HoughPeak windowed[kPolarities];
+    if (hough_transform_windowed(f->frame, *points, hough.get(), windowed) != Status::ok) return 1;
+    bool frame_same = true;
+    for (int p = 0; p < kPolarities; ++p) {
+      if (full[p].votes == 0) continue;
+      const bool same = agree(reading_of(*points, p, windowed[p], transform, model),
+                              reading_of(*points, p, full[p], transform, model));
+      core.cell += same_cell(windowed[p], full[p]);
+      core.reading += same;
+      frame_same = frame_same && same;
+    }
+    core.frame += frame_same;
   }
   print(t, radius);
+  std::printf("hough_transform_windowed (Sobel gradient, +-%d rows by voting group, refined +-%d): "
+              "cell %.2f%%, reading %.2f%%, frame %.2f%%\n",
+              kHoughWindowRows, kHoughRefineRows, percent(core.cell, t.peaks), percent(core.reading, t.peaks),
+              percent(core.frame, t.frames));
   return 0;
 }

@@ -329,7 +329,7 @@ const Golden kGolden[] = {
     {"exp_neg_q30", digest_exp, 0x343645cc10681431ull},
     {"div_round", digest_division, 0x69a06fc93ebdeb13ull},
     {"kHoughTrig", digest_tables, 0x67ccafcc9e2d799aull},
-    {"extract_lines", digest_lines, 0x0a5d24e0fadac3efull},
+    {"extract_lines", digest_lines, 0x9c95ce6bcb1c637cull},
     {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
     {"extract_landmarks", digest_landmarks, 0x5782dea0b919ec47ull},
     {"srl", digest_srl, 0x81916f9f21fe4feeull},

@@ -135,7 +135,7 @@ TEST(Lines, GarbageFramesGiveResultsInTheirRanges) {
 
 // Every bad parameter, refused by check_line_params and by
 // extract_edge_points (which leaves the points as they were); null pointers.
-void expect_edge_point_arguments_checked(const Frame& f, const LineParams (&bad)[6], LineWorkspace* w) {
+void expect_edge_point_arguments_checked(const Frame& f, const LineParams (&bad)[7], LineWorkspace* w) {
   EdgePoints& points = w->points;
   for (const LineParams& p : bad) {
     EXPECT_EQ(check_line_params(p), Status::invalid_argument);
@@ -150,17 +150,21 @@ void expect_edge_point_arguments_checked(const Frame& f, const LineParams (&bad)
   EXPECT_EQ(extract_edge_points(f, w->field, kDefaultLineParams, &w->edge_scratch, nullptr), Status::invalid_argument);
 }
 
-// The Hough takes only points as extract_edge_points makes them.
-void expect_hough_arguments_checked(const Frame& f, LineWorkspace* w) {
+// Both Houghs take only points as extract_edge_points makes them.
+void expect_hough_arguments_checked(const Frame& f, HoughRule rule, LineWorkspace* w) {
   EdgePoints& points = w->points;
   ASSERT_EQ(extract_edge_points(f, w->field, kDefaultLineParams, &w->edge_scratch, &points), Status::ok);
   HoughPeak peaks[kPolarities] = {{-1, -1, -1}, {-1, -1, -1}};
-  EXPECT_EQ(hough_transform(points, nullptr, peaks), Status::invalid_argument);
-  EXPECT_EQ(hough_transform(points, &w->hough, nullptr), Status::invalid_argument);
+  const auto hough = [&](HoughWorkspace* workspace, HoughPeak* out) {
+    return rule == HoughRule::full ? hough_transform(points, workspace, out)
+                                   : hough_transform_windowed(f, points, workspace, out);
+  };
+  EXPECT_EQ(hough(nullptr, peaks), Status::invalid_argument);
+  EXPECT_EQ(hough(&w->hough, nullptr), Status::invalid_argument);
   const auto corrupt = [&](void (*edit)(EdgePoint*)) {
     const EdgePoint kept = points.points[3];
     edit(&points.points[3]);
-    const Status s = hough_transform(points, &w->hough, peaks);
+    const Status s = hough(&w->hough, peaks);
     points.points[3] = kept;
     return s;
   };
@@ -172,8 +176,13 @@ void expect_hough_arguments_checked(const Frame& f, LineWorkspace* w) {
   EXPECT_EQ(corrupt([](EdgePoint* e) { e->polarity = static_cast<Polarity>(2); }), Status::invalid_argument);
   EXPECT_EQ(peaks[0].votes, -1);  // untouched by every failure
   points.count = kMaxEdgePoints + 1;
-  EXPECT_EQ(hough_transform(points, &w->hough, peaks), Status::invalid_argument);
+  EXPECT_EQ(hough(&w->hough, peaks), Status::invalid_argument);
+  points.count = -1;
+  EXPECT_EQ(hough(&w->hough, peaks), Status::invalid_argument);
+  EXPECT_EQ(peaks[0].votes, -1);
   points.count = kImageHeight;
+  EXPECT_EQ(hough(&w->hough, peaks), Status::ok);
+  EXPECT_GT(peaks[0].votes + peaks[1].votes, 0);
 }
 
 // segment_from_peak refuses a bad peak or polarity and classify_segment a bad
@@ -250,7 +259,7 @@ TEST(Lines, BadArgumentsAreRejectedAndChangeNothing) {
   auto w = std::make_unique<LineWorkspace>();
   EdgePoints& points = w->points;
   points.count = -7;
-  LineParams bad[6] = {kDefaultLineParams, kDefaultLineParams, kDefaultLineParams,
+  LineParams bad[7] = {kDefaultLineParams, kDefaultLineParams, kDefaultLineParams, kDefaultLineParams,
                        kDefaultLineParams, kDefaultLineParams, kDefaultLineParams};
   bad[0].edge_contrast = 0;
   bad[1].near_distance_q4 = 0;
@@ -258,8 +267,10 @@ TEST(Lines, BadArgumentsAreRejectedAndChangeNothing) {
   bad[3].max_range = 0;
   bad[4].polarity = static_cast<PolarityRule>(7);
   bad[5].wall_field_pixels = -1;
+  bad[6].hough = static_cast<HoughRule>(2);
   ASSERT_NO_FATAL_FAILURE(expect_edge_point_arguments_checked(*f, bad, w.get()));
-  ASSERT_NO_FATAL_FAILURE(expect_hough_arguments_checked(*f, w.get()));
+  ASSERT_NO_FATAL_FAILURE(expect_hough_arguments_checked(*f, HoughRule::full, w.get()));
+  ASSERT_NO_FATAL_FAILURE(expect_hough_arguments_checked(*f, HoughRule::windowed, w.get()));
   LineSegment seg{};
   expect_segment_arguments_checked(points, w->field, &seg);
   const Camera cam = camera(-20, kThesisPostures[1].legs);

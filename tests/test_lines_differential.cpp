@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -60,14 +61,29 @@ void compare_points(const CorpusFile& f, const FieldMask& field, const LineParam
   tally->points += points->count;
 }
 
-// Every accumulator cell and both peaks, from the core's points.
-void compare_hough(const std::string& at, const EdgePoints& points, const std::vector<ref::EdgePointD>& same_points,
-                   HoughWorkspace* hough, HoughPeak* peaks, Tally* tally) {
-  ASSERT_EQ(hough_transform(points, hough, peaks), Status::ok);
-  const ref::Hough h = ref::hough(same_points, ref::Flavour::reference);
+// Every accumulator cell (of the rows voted) and both peaks, from the core's
+// points, with the rule's Hough.
+void compare_hough(const CorpusFile& f, HoughRule rule, const EdgePoints& points,
+                   const std::vector<ref::EdgePointD>& same_points, HoughWorkspace* hough, HoughPeak* peaks,
+                   Tally* tally) {
+  const std::string& at = f.name;
+  ref::Hough h;
+  std::array<std::vector<bool>, kPolarities> voted;
+  if (rule == HoughRule::full) {
+    ASSERT_EQ(hough_transform(points, hough, peaks), Status::ok);
+    h = ref::hough(same_points, ref::Flavour::reference);
+    voted.fill(std::vector<bool>(kHoughAngles, true));
+  } else {
+    ASSERT_EQ(hough_transform_windowed(f.frame, points, hough, peaks), Status::ok);
+    const ref::WindowedHough w = ref::hough_windowed(f.frame, same_points, ref::Flavour::reference);
+    h = w.hough;
+    voted = w.voted;
+  }
   for (int p = 0; p < kPolarities; ++p) {
     for (int m = 0; m < kHoughAngles; ++m) {
+      if (!voted[p][static_cast<std::size_t>(m)]) continue;
       for (int r = 0; r < kHoughRhoCells; ++r) {
+        ++tally->cells;
         ASSERT_EQ(hough->acc[p].cells[m][r], h.cells[p][static_cast<std::size_t>(m * kHoughRhoCells + r)])
             << at << " polarity " << p << " m " << m << " rho " << r + kHoughRhoMin;
       }
@@ -76,7 +92,6 @@ void compare_hough(const std::string& at, const EdgePoints& points, const std::v
         << at << " peak " << p << ": core " << peaks[p].votes << "@" << peaks[p].m << "," << peaks[p].rho
         << " reference " << h.peaks[p].votes << "@" << h.peaks[p].m << "," << h.peaks[p].rho;
   }
-  tally->cells += 2L * kHoughAngles * kHoughRhoCells;
 }
 
 // What the core and the reference make of one frame's camera reading.
@@ -195,7 +210,7 @@ void compare_frame(const CorpusFile& f, const LineParams& params, HoughWorkspace
   ASSERT_NO_FATAL_FAILURE(compare_points(f, field, params, points.get(), tally));
   HoughPeak peaks[kPolarities];
   const std::vector<ref::EdgePointD> same_points = ref::from_core(*points);
-  ASSERT_NO_FATAL_FAILURE(compare_hough(f.name, *points, same_points, hough, peaks, tally));
+  ASSERT_NO_FATAL_FAILURE(compare_hough(f, params.hough, *points, same_points, hough, peaks, tally));
   LineResult lines{};
   ASSERT_NO_FATAL_FAILURE(compare_segments(f, field, params, *points, same_points, peaks, tally, &lines));
   ASSERT_NO_FATAL_FAILURE(compare_pair(f.name, lines, tally));
@@ -230,6 +245,56 @@ TEST(LinesDifferential, CoreMatchesTheReferenceStageByStage) { run_corpus(kDefau
 
 TEST(LinesDifferential, CoreMatchesTheReferenceWithTheThesisRules) {
   run_corpus(kThesisLineParams, "thesis rules");
+}
+
+TEST(LinesDifferential, CoreMatchesTheReferenceWithTheFullHough) {
+  LineParams params = kDefaultLineParams;
+  params.hough = HoughRule::full;
+  run_corpus(params, "default rules, full Hough");
+}
+
+// The fast Hough's promise (docs/lines.md, "The windowed Hough"): on the
+// corpus, the frame's segments as the full Hough's (same polarity and kind,
+// both unusable or both usable with lambda within 1 mm and zeta within 0.1
+// deg) on at least 99 % of the frames (measured 99.45 % over all 2,703).
+TEST(LinesDifferential, TheWindowedHoughFindsTheFullHoughsSegments) {
+  std::vector<std::string> names;
+  std::string error;
+  ASSERT_TRUE(testing::corpus_names(testing::kCorpusDir, &names, &error)) << error;
+  auto w = std::make_unique<LineWorkspace>();
+  auto file = std::make_unique<CorpusFile>();
+  LineParams full = kDefaultLineParams;
+  full.hough = HoughRule::full;
+  ASSERT_EQ(kDefaultLineParams.hough, HoughRule::windowed);
+  long frames = 0, same_frames = 0, segments = 0;
+  for (std::size_t i = 0; i < names.size(); i += static_cast<std::size_t>(testing::corpus_stride())) {
+    ASSERT_TRUE(testing::load_corpus_file(testing::kCorpusDir, names[i], file.get(), &error)) << error;
+    CameraModel model{};
+    CameraTransform t{};
+    ASSERT_EQ(make_camera_model(kErs1100Camera, file->kind, &model), Status::ok);
+    ASSERT_EQ(camera_transform(kErs1100, host::head_angles(file->reading), host::leg_heights(file->reading), &t),
+              Status::ok);
+    LineResult a{}, b{};
+    ASSERT_EQ(extract_lines(file->frame, t, model, kDefaultLineParams, w.get(), &a), Status::ok);
+    ASSERT_EQ(extract_lines(file->frame, t, model, full, w.get(), &b), Status::ok);
+    bool same = a.count == b.count;
+    for (int k = 0; same && k < a.count; ++k) {
+      const LineObservation &oa = a.observations[k], &ob = b.observations[k];
+      same = a.segments[k].polarity == b.segments[k].polarity && a.segments[k].kind == b.segments[k].kind &&
+             (oa.status == Status::ok) == (ob.status == Status::ok);
+      if (same && oa.status == Status::ok) {
+        same = std::abs(oa.lambda - ob.lambda) <= kMmOne &&
+               std::fabs(static_cast<double>((oa.zeta - ob.zeta).signed_bam())) * 360.0 / 4294967296.0 <= 0.1;
+      }
+    }
+    ++frames;
+    same_frames += same;
+    segments += b.count;
+  }
+  std::printf("  windowed Hough: %ld of %ld frames (%.2f %%) with the full Hough's segments (%ld segments)\n",
+              same_frames, frames, 100.0 * static_cast<double>(same_frames) / static_cast<double>(frames), segments);
+  ASSERT_GT(segments, frames / 2);
+  EXPECT_GE(same_frames * 100, frames * 99);
 }
 
 // What fixed point costs: the core against the ideal reference (unrounded

@@ -59,6 +59,15 @@ enum class KindRule : std::uint8_t {
   band,
 };
 
+// Which Hough votes (thesis sec. 2.3.3; its future work, sec. 7.2.2).
+enum class HoughRule : std::uint8_t {
+  // The thesis: every point at every angle (hough_transform).
+  full,
+  // Each point only near its luminance gradient's direction, the peak's
+  // angle then re-voted in full (hough_transform_windowed, docs/lines.md).
+  windowed,
+};
+
 struct LineParams {
   // Y levels: the luminance step across the edge pixel (its bright-side
   // neighbour minus its dark-side neighbour) needed for an edge point, >= 1.
@@ -81,18 +90,21 @@ struct LineParams {
   // A segment shorter than this on the field (after clipping) is not
   // usable (too_short); [0, 1000] mm.
   mm_q4 min_length;
+  HoughRule hough;
 };
 
 // The documented defaults (docs/lines.md, "Parameters").
 constexpr LineParams kDefaultLineParams{
-    40, PolarityRule::gradient, EdgePixelRule::mixed, 16, 10, 30, 1000, 4000 * kMmOne, KindRule::band, 50 * kMmOne,
+    40,          PolarityRule::gradient, EdgePixelRule::mixed, 16, 10, 30, 1000, 4000 * kMmOne, KindRule::band,
+    50 * kMmOne, HoughRule::windowed,
 };
 
 // The thesis's variant of every rule the project changed: left/right polarity,
 // eq. 2.3.2 on the boundary pixel itself, the kind by the field pixels, no
-// minimum length.
+// minimum length, the full Hough.
 constexpr LineParams kThesisLineParams{
     40, PolarityRule::thesis, EdgePixelRule::boundary, 16, 2, 30, 1000, 4000 * kMmOne, KindRule::thesis, 0,
+    HoughRule::full,
 };
 
 // ok, or invalid_argument when a field is outside the range its comment
@@ -197,7 +209,12 @@ constexpr int kHoughOffsets = 17;  // sub-pixel offsets -8 .. 8 sixteenths
 
 // The two static accumulators (one per polarity) and the voting scratch.
 struct HoughWorkspace {
-  HoughAccumulator acc[kPolarities];  // acc[int(Polarity)]
+  union {
+    HoughAccumulator acc[kPolarities];  // acc[int(Polarity)]
+    // Internal (hough_transform_windowed, before any vote): each point's
+    // gradient row, kHoughAngles where it has none.
+    std::uint8_t gradient_row[kMaxEdgePoints];
+  };
   // Internal, per pass and pair of angles: 16 X c and 16 Y s (1/16 px times
   // q14) of every pixel column and row; e c and e s of every sub-pixel offset
   // for each of the two angles, with the rounding and the cell's place
@@ -215,12 +232,36 @@ struct HoughWorkspace {
   };
   PointTerms terms[kMaxEdgePoints];
   std::uint32_t seen[kPolarities][(kImageWidth * kImageHeight + 31) / 32];  // pixels with a point
+  // Internal (hough_transform_windowed): terms[first[p][g] .. first[p][g + 1])
+  // are the points of polarity p whose gradient row is g (g = kHoughAngles:
+  // none), the terms sorted so.
+  std::int16_t first[kPolarities][kHoughAngles + 2];
 };
 
 // Votes every point in the accumulator of its polarity and finds both peaks
 // (peaks[int(Polarity)]). Statuses: invalid_argument (null pointers, a count
 // outside [0, kMaxEdgePoints], a point off the grid or outside its pixel).
 Status hough_transform(const EdgePoints& points, HoughWorkspace* workspace, HoughPeak peaks[kPolarities]) noexcept;
+
+// The fast Hough (thesis sec. 7.2.2; docs/lines.md, "The windowed Hough"). A
+// point's gradient row is the angle m whose (cos, sin) (kHoughTrig) is most
+// nearly parallel to the Sobel gradient of the frame's Y at the point's pixel
+// (the border pixels repeated): the largest |g . (cos, sin)|, the smallest m
+// on a tie; none where the gradient is 0. The point votes the rows of every
+// voting group (the rows one pass votes: 0; 1-4, 5-8, ..., 41-44; 45; 46-49,
+// ..., 86-89) holding a row within kHoughWindowRows of its gradient row
+// (modulo 90), or every row where it has none. The largest cell so found
+// (the first in (m, rho) order) gives the refined rows, its m +-
+// kHoughRefineRows (modulo 90), which every point of the polarity votes
+// again in full; the peak is the largest cell of those rows, the first in
+// (m, rho) order. Only the peak is a full count: the other refined rows'
+// cells are, the unrefined rows hold windowed counts, and a row no point
+// voted holds anything. `frame` must be the one the points came from.
+// Statuses: as hough_transform's.
+constexpr int kHoughWindowRows = 8;
+constexpr int kHoughRefineRows = 2;
+Status hough_transform_windowed(const Frame& frame, const EdgePoints& points, HoughWorkspace* workspace,
+                                HoughPeak peaks[kPolarities]) noexcept;
 
 // ------------------------------------------------------------------ segments
 

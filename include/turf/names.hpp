@@ -53,6 +53,7 @@ extern const EnumName<FeatureKind> kFeatureKindNames[2];      // wall, line
 extern const EnumName<PolarityRule> kPolarityRuleNames[2];    // thesis, gradient
 extern const EnumName<EdgePixelRule> kEdgePixelRuleNames[2];  // boundary, mixed
 extern const EnumName<KindRule> kKindRuleNames[2];            // thesis, band
+extern const EnumName<HoughRule> kHoughRuleNames[2];          // full, windowed
 extern const EnumName<Polarity> kPolarityNames[2];            // left, right
 extern const EnumName<LineKind> kLineKindNames[3];            // wall, line, unknown
 extern const EnumName<Team> kTeamNames[2];                    // red, blue
@@ -66,6 +67,7 @@ const char* enum_name(FeatureKind value) noexcept;
 const char* enum_name(PolarityRule value) noexcept;
 const char* enum_name(EdgePixelRule value) noexcept;
 const char* enum_name(KindRule value) noexcept;
+const char* enum_name(HoughRule value) noexcept;
 const char* enum_name(Polarity value) noexcept;
 const char* enum_name(LineKind value) noexcept;
 const char* enum_name(Team value) noexcept;
@@ -80,6 +82,7 @@ Status enum_from_name(const char* name, FeatureKind* out) noexcept;
 Status enum_from_name(const char* name, PolarityRule* out) noexcept;
 Status enum_from_name(const char* name, EdgePixelRule* out) noexcept;
 Status enum_from_name(const char* name, KindRule* out) noexcept;
+Status enum_from_name(const char* name, HoughRule* out) noexcept;
 Status enum_from_name(const char* name, Polarity* out) noexcept;
 Status enum_from_name(const char* name, LineKind* out) noexcept;
 Status enum_from_name(const char* name, Team* out) noexcept;

@@ -79,7 +79,7 @@ struct FrameInput {
 };
 
 // Scratch of the three steps; its contents between calls mean nothing.
-// kFrameWorkspaceBytes = sizeof(FrameWorkspace): 85,812 bytes on the 32-bit
+// kFrameWorkspaceBytes = sizeof(FrameWorkspace): 86,180 bytes on the 32-bit
 // targets (the two Hough accumulators and their tables are 64,512 of it),
 // more where pointers are wider (the Hough's per-point table pointers).
 struct FrameWorkspace {
@@ -90,7 +90,7 @@ struct FrameWorkspace {
   StepReadings readings;  // the SRL step's readings while it runs
 };
 constexpr std::uint32_t kFrameWorkspaceBytes = sizeof(FrameWorkspace);
-static_assert(sizeof(void*) != 4 || kFrameWorkspaceBytes == 85812, "docs/embedding.md states this size");
+static_assert(sizeof(void*) != 4 || kFrameWorkspaceBytes == 86180, "docs/embedding.md states this size");
 
 struct FrameResult {
   // camera_transform's status for the input's head and legs. Not ok (e.g.

@@ -31,13 +31,16 @@ void add_lines_command(CLI::App* app, int* exit_status) {
   add_choice(app, "--kind-rule", &o->params.kind_rule, kKindRuleNames,
              "wall / line / unknown from the band beyond the edge (default), or the thesis's field-pixel counts "
              "(docs/lines.md)");
+  add_choice(app, "--hough", &o->params.hough, kHoughRuleNames,
+             "vote each point near its gradient's direction, then re-vote the peak's angle in full (default), or "
+             "every angle (the thesis; docs/lines.md)");
   add_reference_flag(app, &o->step);
   app->add_flag("--points", o->points, "add the sub-pixel edge points");
   add_png_option(app, &o->step,
                  "the frame 4x with the points and segments (lines red, walls blue, unknown yellow; points: left "
                  "cyan, right magenta)");
   app->footer(
-      "Prints {\"status\":\"ok\",\"kind_rule\",\"edge_points\":N,\"edge_points_dropped\":N,\"segments\":[{\n"
+      "Prints {\"status\":\"ok\",\"kind_rule\",\"hough\",\"edge_points\":N,\"edge_points_dropped\":N,\"segments\":[{\n"
       "\"polarity\",\"theta_deg\",\"rho_px\",\"votes\",\"reliability\",\"kind\",\"field_pixels\":[n,n],\n"
       "\"band\":[narrow,open,other],\"end_px\":[x0,y0,x1,y1],\"end_mm\":[x0,y0,x1,y1]|null,\"clipped\":[b,b],\n"
       "\"lambda_mm\",\"zeta_deg\",\"field_toward_robot\",\"usable\",\"why_unusable\"}],\n"

@@ -9,6 +9,7 @@ const EnumName<PolarityRule> kPolarityRuleNames[2] = {{PolarityRule::thesis, "th
 const EnumName<EdgePixelRule> kEdgePixelRuleNames[2] = {{EdgePixelRule::boundary, "boundary"},
                                                         {EdgePixelRule::mixed, "mixed"}};
 const EnumName<KindRule> kKindRuleNames[2] = {{KindRule::thesis, "thesis"}, {KindRule::band, "band"}};
+const EnumName<HoughRule> kHoughRuleNames[2] = {{HoughRule::full, "full"}, {HoughRule::windowed, "windowed"}};
 const EnumName<Polarity> kPolarityNames[2] = {{Polarity::left, "left"}, {Polarity::right, "right"}};
 const EnumName<LineKind> kLineKindNames[3] = {
     {LineKind::wall, "wall"}, {LineKind::line, "line"}, {LineKind::unknown, "unknown"}};
@@ -30,6 +31,7 @@ TURF_ENUM_NAMES(FeatureKind, kFeatureKindNames)
 TURF_ENUM_NAMES(PolarityRule, kPolarityRuleNames)
 TURF_ENUM_NAMES(EdgePixelRule, kEdgePixelRuleNames)
 TURF_ENUM_NAMES(KindRule, kKindRuleNames)
+TURF_ENUM_NAMES(HoughRule, kHoughRuleNames)
 TURF_ENUM_NAMES(Polarity, kPolarityNames)
 TURF_ENUM_NAMES(LineKind, kLineKindNames)
 TURF_ENUM_NAMES(Team, kTeamNames)

@@ -27,6 +27,7 @@ void reference_lines(const FrameWithCamera& in, const LineParams& params, LinesR
                                           {g.band[0], g.band[1], g.band[2]}});
   }
   out->kind_rule = params.kind_rule;
+  out->hough = params.hough;
   out->paired = r.painted.paired;
   out->painted_lambda_mm = r.painted.lambda_mm;
   out->painted_zeta_deg = r.painted.zeta_deg;
@@ -54,6 +55,7 @@ bool core_lines(const FrameWithCamera& in, const LineParams& params, LinesReport
         {g.band[0], g.band[1], g.band[2]}});
   }
   out->kind_rule = params.kind_rule;
+  out->hough = params.hough;
   out->paired = r.painted.paired;
   out->painted_lambda_mm = r.painted.lambda / 16.0;
   out->painted_zeta_deg = angle_to_deg_q16(r.painted.zeta) / 65536.0;
@@ -222,6 +224,7 @@ Json lines_json(const LinesReport& r, bool with_points) {
   for (const SegmentReport& s : r.segments) segments.push_back(segment_json(s));
   Json out = {{"status", "ok"},
               {"kind_rule", enum_name(r.kind_rule)},
+              {"hough", enum_name(r.hough)},
               {"edge_points", r.edge_points},
               {"edge_points_dropped", r.edge_points_dropped},
               {"segments", std::move(segments)},

@@ -39,6 +39,7 @@ struct SegmentReport {
 
 struct LinesReport {
   KindRule kind_rule = KindRule::band;
+  HoughRule hough = HoughRule::windowed;
   int edge_points = 0, edge_points_dropped = 0;
   std::vector<EdgePointReport> points;
   std::vector<SegmentReport> segments;
@@ -49,7 +50,7 @@ struct LinesReport {
 // Failures: the wall/line step's status.
 bool report_lines(const FrameWithCamera& input, const LineParams& params, Implementation impl, LinesReport* out,
                   Failure* f);
-// docs/lines.md ("Command line"): {"status","kind_rule","edge_points","edge_points_dropped","segments",
+// docs/lines.md ("Command line"): {"status","kind_rule","hough","edge_points","edge_points_dropped","segments",
 // "painted"[,"points"]}.
 Json lines_json(const LinesReport& r, bool with_points);
 

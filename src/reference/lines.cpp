@@ -1,6 +1,8 @@
 #include "reference/lines.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <utility>
 
@@ -121,6 +123,101 @@ Hough hough(const std::vector<EdgePointD>& points, Flavour flavour) {
         h.peaks[p] = HoughPeak{h.cells[p][i], i / kHoughRhoCells, i % kHoughRhoCells + kHoughRhoMin};
       }
     }
+  }
+  return h;
+}
+
+namespace {
+
+// The voting groups of lines.hpp as [first, last] rows: 0; 1-4, ..., 41-44;
+// 45; 46-49, ..., 86-89.
+std::vector<std::pair<int, int>> voting_groups() {
+  std::vector<std::pair<int, int>> groups{{0, 0}, {kHoughAngles / 2, kHoughAngles / 2}};
+  for (int m = 1; m < kHoughAngles / 2; m += kHoughPairsPerPass) {
+    groups.emplace_back(m, m + kHoughPairsPerPass - 1);
+    groups.emplace_back(kHoughAngles - m - kHoughPairsPerPass + 1, kHoughAngles - m);
+  }
+  return groups;
+}
+
+int cyclic_distance(int a, int b) {
+  const int d = std::abs(a - b) % kHoughAngles;
+  return std::min(d, kHoughAngles - d);
+}
+
+int sobel_row(const Frame& f, int x, int y, Flavour flavour) {
+  const auto at = [&f](int u, int v) {
+    return static_cast<double>(f.y[std::clamp(v, 0, kImageHeight - 1)][std::clamp(u, 0, kImageWidth - 1)]);
+  };
+  const double gx = at(x + 1, y - 1) + 2 * at(x + 1, y) + at(x + 1, y + 1) - at(x - 1, y - 1) - 2 * at(x - 1, y) -
+                    at(x - 1, y + 1);
+  const double gy = at(x - 1, y + 1) + 2 * at(x, y + 1) + at(x + 1, y + 1) - at(x - 1, y - 1) - 2 * at(x, y - 1) -
+                    at(x + 1, y - 1);
+  if (gx == 0 && gy == 0) return kHoughAngles;
+  int row = 0;
+  double top = -1;
+  for (int m = 0; m < kHoughAngles; ++m) {
+    double c = 0, s = 0;
+    trig(m, flavour, &c, &s);
+    const double d = std::fabs(gx * c + gy * s);
+    if (d > top) top = d, row = m;
+  }
+  return row;
+}
+
+// The first largest cell of the rows `rows` of one accumulator, in (m, rho) order.
+HoughPeak first_largest(const std::vector<int>& cells, const std::vector<bool>& rows) {
+  HoughPeak peak{0, 0, 0};
+  for (int i = 0; i < kHoughAngles * kHoughRhoCells; ++i) {
+    if (rows[static_cast<std::size_t>(i / kHoughRhoCells)] && cells[static_cast<std::size_t>(i)] > peak.votes) {
+      peak = HoughPeak{cells[static_cast<std::size_t>(i)], i / kHoughRhoCells, i % kHoughRhoCells + kHoughRhoMin};
+    }
+  }
+  return peak;
+}
+
+}  // namespace
+
+WindowedHough hough_windowed(const Frame& frame, const std::vector<EdgePointD>& points, Flavour flavour) {
+  WindowedHough h;
+  const std::vector<std::pair<int, int>> groups = voting_groups();
+  const auto rho_of = [flavour](const EdgePointD& e, int m) {
+    double c = 0, s = 0;
+    trig(m, flavour, &c, &s);
+    return static_cast<int>(round_half_up(e.x * c + e.y * s));
+  };
+  for (int p = 0; p < kPolarities; ++p) {
+    h.hough.cells[p].assign(kHoughAngles * kHoughRhoCells, 0);
+    h.voted[p].assign(kHoughAngles, false);
+  }
+  for (const EdgePointD& e : points) {
+    const int g = sobel_row(frame, e.px, e.py, flavour);
+    h.gradient_row.push_back(g);
+    const int p = static_cast<int>(e.polarity);
+    for (const auto& [r0, r1] : groups) {
+      bool near = g == kHoughAngles;
+      for (int m = r0; m <= r1; ++m) near = near || cyclic_distance(m, g) <= kHoughWindowRows;
+      for (int m = r0; near && m <= r1; ++m) {
+        ++h.hough.cells[p][static_cast<std::size_t>(m * kHoughRhoCells + rho_of(e, m) - kHoughRhoMin)];
+        h.voted[p][static_cast<std::size_t>(m)] = true;
+      }
+    }
+  }
+  for (int p = 0; p < kPolarities; ++p) {
+    h.windowed[p] = first_largest(h.hough.cells[p], h.voted[p]);
+    h.hough.peaks[p] = h.windowed[p];
+    if (h.windowed[p].votes == 0) continue;
+    std::vector<bool> refined(kHoughAngles, false);
+    for (int d = -kHoughRefineRows; d <= kHoughRefineRows; ++d) {
+      const int m = (h.windowed[p].m + d + kHoughAngles) % kHoughAngles;
+      refined[static_cast<std::size_t>(m)] = true;
+      for (int r = 0; r < kHoughRhoCells; ++r) h.hough.cells[p][static_cast<std::size_t>(m * kHoughRhoCells + r)] = 0;
+      for (const EdgePointD& e : points) {
+        if (static_cast<int>(e.polarity) != p) continue;
+        ++h.hough.cells[p][static_cast<std::size_t>(m * kHoughRhoCells + rho_of(e, m) - kHoughRhoMin)];
+      }
+    }
+    h.hough.peaks[p] = first_largest(h.hough.cells[p], refined);
   }
   return h;
 }
@@ -265,7 +362,8 @@ LinesD extract_lines(const Frame& frame, const Transform& transform, const Camer
                      const LineParams& params, Flavour flavour) {
   LinesD out;
   out.points = edge_points(frame, params, flavour);
-  out.hough = hough(out.points, flavour);
+  out.hough = params.hough == HoughRule::windowed ? hough_windowed(frame, out.points, flavour).hough
+                                                  : hough(out.points, flavour);
   for (int p = 0; p < kPolarities; ++p) {
     SegmentD seg{};
     if (segment(out.points, static_cast<Polarity>(p), out.hough.peaks[p], params, flavour, &seg) != Status::ok) {

@@ -45,6 +45,19 @@ struct Hough {
 };
 Hough hough(const std::vector<EdgePointD>& points, Flavour flavour);
 
+// HoughRule::windowed (hough_transform_windowed, lines.hpp), straight from
+// its rule: each point's gradient row the first largest |g . (cos, sin)| over
+// the 90 rows, its window the voting groups within kHoughWindowRows, every
+// row of the first largest cell's m +- kHoughRefineRows voted again by every
+// point. cells: the rows voted (the refined rows in full), 0 elsewhere.
+struct WindowedHough {
+  Hough hough;
+  std::vector<int> gradient_row;  // per point; kHoughAngles: none
+  std::array<std::vector<bool>, kPolarities> voted;  // per row
+  HoughPeak windowed[kPolarities];  // before the refinement
+};
+WindowedHough hough_windowed(const Frame& frame, const std::vector<EdgePointD>& points, Flavour flavour);
+
 // Sec. 2.3.4-2.3.5.
 struct SegmentD {
   Polarity polarity;

@@ -44,10 +44,11 @@ LineParams params_from(fuzz::Input* in) {
   if (rules % 2 == 1) params.edge_pixel = EdgePixelRule::boundary;
   if ((rules >> 1) % 2 == 1) params.kind_rule = KindRule::thesis;
   if ((rules >> 2) % 2 == 1) params.min_length = 0;
+  if ((rules >> 3) % 2 == 1) params.hough = HoughRule::full;
   if (rules >= 224) {
     params = LineParams{in->i32(), static_cast<PolarityRule>(in->u8() % 3), static_cast<EdgePixelRule>(in->u8() % 4),
                         in->i32(),  in->i32(), in->i32(), in->i32(), in->i32(), static_cast<KindRule>(in->u8() % 3),
-                        in->i32()};
+                        in->i32(),  static_cast<HoughRule>(in->u8() % 3)};
   }
   return params;
 }

@@ -17,7 +17,8 @@ Status extract_lines(const Frame& frame, const CameraTransform& transform, const
   s = extract_edge_points(frame, w.field, params, &w.edge_scratch, &w.points);
   if (s != Status::ok) return s;
   HoughPeak peaks[kPolarities];
-  s = hough_transform(w.points, &w.hough, peaks);
+  s = params.hough == HoughRule::windowed ? hough_transform_windowed(frame, w.points, &w.hough, peaks)
+                                          : hough_transform(w.points, &w.hough, peaks);
   if (s != Status::ok) return s;
   std::int32_t count = 0;
   for (int p = 0; p < kPolarities; ++p) {

@@ -1,0 +1,207 @@
+// Thesis sec. 7.2.2 (future work): the Hough that votes only the angles near
+// each edge point's gradient direction, the peak's angle then re-voted in
+// full (lines.hpp; docs/lines.md, "The windowed Hough").
+#include <cstdint>
+
+#include "hough_kernel.hpp"
+#include "turf/lines.hpp"
+
+namespace turf {
+
+using namespace hough_kernel;
+
+namespace {
+
+constexpr int kNoRow = kHoughAngles;      // the bucket of points without a gradient row
+constexpr int kBuckets = kHoughAngles + 1;
+
+// The row nearest the direction of the Sobel gradient of Y at (x, y) (the
+// border pixels repeated): the largest |g . (cos, sin)|, the smallest m on a
+// tie; kNoRow where g = 0. |g| <= 4 * 255 per axis, so every product < 2^25.
+// With g turned into the upper half-plane, its 45 deg sector, then a
+// bisection on the sign of u_m x g, bracket it between two rows' directions
+// (0, 2, ..., 178 deg, and 180: row 0 reversed); then the nearer of the two.
+int gradient_row(const Frame& f, int x, int y) {
+  const int xl = x > 0 ? x - 1 : x, xr = x < kImageWidth - 1 ? x + 1 : x;
+  const std::uint8_t* up = f.y[y > 0 ? y - 1 : y];
+  const std::uint8_t* mid = f.y[y];
+  const std::uint8_t* down = f.y[y < kImageHeight - 1 ? y + 1 : y];
+  std::int32_t gx = (up[xr] + 2 * mid[xr] + down[xr]) - (up[xl] + 2 * mid[xl] + down[xl]);
+  std::int32_t gy = (down[xl] + 2 * down[x] + down[xr]) - (up[xl] + 2 * up[x] + up[xr]);
+  if (gx == 0 && gy == 0) return kNoRow;
+  if (gy < 0 || (gy == 0 && gx < 0)) gx = -gx, gy = -gy;
+  const q14* c = kHoughTrig.cos;
+  const q14* s = kHoughTrig.sin;
+  // u_lo x g >= 0 > u_hi x g (or g at 90 deg exactly: row 45, found below).
+  constexpr int kSector = kHoughAngles / 4;  // 22: 44 deg, the last row below 45
+  const bool steep = gy > (gx < 0 ? -gx : gx);
+  int lo = gx >= 0 ? (steep ? kSector : 0) : (steep ? kHoughAngles / 2 : kHoughAngles - kSector - 1);
+  int hi = lo + kSector + 1;
+  while (hi - lo > 1) {
+    const int m = (lo + hi) >> 1;
+    if (c[m] * gy - s[m] * gx >= 0) {
+      lo = m;
+    } else {
+      hi = m;
+    }
+  }
+  const int top = hi == kHoughAngles ? 0 : hi;
+  const std::int32_t d_lo = c[lo] * gx + s[lo] * gy, d_top = c[top] * gx + s[top] * gy;
+  const std::int32_t a_lo = d_lo < 0 ? -d_lo : d_lo, a_top = d_top < 0 ? -d_top : d_top;
+  return a_top > a_lo || (a_top == a_lo && top < lo) ? top : lo;
+}
+
+// The points of polarity p to vote in the rows r0 .. r1: gradient row within
+// kHoughWindowRows of them (modulo 90) or none. Bucket kNoRow follows bucket
+// 89, so the part of a window that wraps below 0 runs on into it.
+struct Window {
+  const Terms* begin[2];
+  const Terms* end[2];
+  bool empty() const { return begin[0] == end[0] && begin[1] == end[1]; }
+};
+Window window_of(const HoughWorkspace& w, int p, int r0, int r1) {
+  const std::int16_t* f = w.first[p];
+  const Terms* t = w.terms;
+  const int a = r0 - kHoughWindowRows, b = r1 + kHoughWindowRows + 1;  // rows [a, b)
+  if (a < 0) return Window{{t + f[a + kHoughAngles], t + f[0]}, {t + f[kBuckets], t + f[b]}};
+  if (b > kHoughAngles) return Window{{t + f[a], t + f[0]}, {t + f[kBuckets], t + f[b - kHoughAngles]}};
+  return Window{{t + f[a], t + f[kNoRow]}, {t + f[b], t + f[kBuckets]}};
+}
+
+template <int kPassPairs, bool kVoteAngle, bool kVoteMirror>
+void vote_window(const Window& v, HoughCount* first, HoughCount* second, std::int32_t* want) {
+  for (int k = 0; k < 2; ++k) vote<kPassPairs, kVoteAngle, kVoteMirror>(v.begin[k], v.end[k], first, second, want);
+}
+
+// Each point checked and its gradient row found (none without a frame); the
+// terms sorted by polarity, then gradient row (a counting sort), into
+// w->first's buckets.
+bool sort_points(const Frame* frame, const EdgePoints& points, HoughWorkspace* w) {
+  clear_seen(w);
+  for (auto& f : w->first) {
+    for (std::int16_t& n : f) n = 0;
+  }
+  for (std::int32_t i = 0; i < points.count; ++i) {
+    const EdgePoint& e = points.points[i];
+    if (!take_point(e, w)) return false;
+    const int g = frame != nullptr ? gradient_row(*frame, e.px, e.py) : kNoRow;
+    w->gradient_row[i] = static_cast<std::uint8_t>(g);
+    ++w->first[static_cast<int>(e.polarity)][g + 1];
+  }
+  std::int16_t base = 0;
+  for (auto& f : w->first) {
+    f[0] = base;
+    for (int g = 1; g <= kBuckets; ++g) f[g] = static_cast<std::int16_t>(f[g] + f[g - 1]);
+    base = f[kBuckets];
+  }
+  for (std::int32_t i = 0; i < points.count; ++i) {
+    const EdgePoint& e = points.points[i];
+    w->terms[w->first[static_cast<int>(e.polarity)][w->gradient_row[i]]++] = terms_of(e, w);
+  }
+  // Each bucket's start moved to its end: back by one bucket.
+  base = 0;
+  for (auto& f : w->first) {
+    for (int g = kBuckets; g > 0; --g) f[g] = f[g - 1];
+    f[0] = base;
+    base = f[kBuckets];
+  }
+  return true;
+}
+
+// A pass's two groups for polarity p (the mirror group empty for a lone angle).
+struct PassWindows {
+  Window group[2];
+  bool empty() const { return group[0].empty() && group[1].empty(); }
+};
+PassWindows windows_of(const HoughWorkspace& w, const Pass& ps, int p) {
+  const int m1 = kHoughAngles - ps.m0 - ps.pairs + 1;  // the mirror group's first row
+  return PassWindows{{window_of(w, p, ps.m0, ps.m0 + ps.pairs - 1),
+                      ps.mirror ? window_of(w, p, m1, m1 + ps.pairs - 1) : Window{{}, {}}}};
+}
+
+// One pass's windowed votes in `acc`; the pass's level, as hough_transform's.
+// paired: every point in both groups (no frame), voted a pair at a time.
+std::int32_t vote_pass(const Pass& ps, const PassWindows& v, bool paired, HoughAccumulator* acc, std::int32_t best) {
+  HoughCount* first = &acc->cells[ps.m0][0];
+  HoughCount* second = &acc->cells[kHoughAngles - ps.m0 - ps.pairs + 1][0];
+  const std::int32_t start = best > 0 ? best : 1;
+  std::int32_t want = start;
+  clear_rows(first, ps.pairs * kHoughRhoCells);
+  if (ps.mirror && paired) {
+    clear_rows(second, ps.pairs * kHoughRhoCells);
+    vote_window<kPairs, true, true>(v.group[0], first, second, &want);
+  } else if (ps.mirror) {
+    clear_rows(second, ps.pairs * kHoughRhoCells);
+    vote_window<kPairs, true, false>(v.group[0], first, nullptr, &want);
+    vote_window<kPairs, false, true>(v.group[1], nullptr, second, &want);
+  } else {
+    vote_window<1, true, false>(v.group[0], first, nullptr, &want);
+  }
+  return want > start ? want - 1 : 0;
+}
+
+// Every point of polarity p voted in full at the windowed peak's m +-
+// kHoughRefineRows; the first largest cell of those rows in (m, rho) order.
+HoughPeak refine(const HoughPeak& windowed, int p, HoughWorkspace* w) {
+  const Terms* begin = w->terms + w->first[p][0];
+  const Terms* end = w->terms + w->first[p][kBuckets];
+  std::int32_t best = 0, level[2 * kHoughRefineRows + 1];
+  int rows[2 * kHoughRefineRows + 1];
+  for (int d = 0; d <= 2 * kHoughRefineRows; ++d) {
+    const int m = (windowed.m - kHoughRefineRows + d + kHoughAngles) % kHoughAngles;
+    rows[d] = m;
+    fill_tables(Pass{m, 1, false}, w->tables);
+    HoughCount* cells = &w->acc[p].cells[m][0];
+    clear_rows(cells, kHoughRhoCells);
+    const std::int32_t start = best > 0 ? best : 1;
+    std::int32_t want = start;
+    vote<1, true, false>(begin, end, cells, nullptr, &want);
+    level[d] = want > start ? want - 1 : 0;
+    if (level[d] > best) best = level[d];
+  }
+  int m = kHoughAngles;
+  for (int d = 0; d <= 2 * kHoughRefineRows; ++d) {
+    if (level[d] == best && rows[d] < m) m = rows[d];
+  }
+  HoughPeak peak{best, m, 0};
+  (void)peak_in_row(w->acc[p], m, best, &peak);  // a row at level best holds best
+  return peak;
+}
+
+}  // namespace
+
+// Both Houghs (hough_kernel.hpp): without a frame every point is in every
+// window and nothing is refined, which is the full Hough.
+Status hough_kernel::vote_windows(const Frame* frame, const EdgePoints& points, HoughWorkspace* workspace,
+                                  HoughPeak peaks[kPolarities]) noexcept {
+  if (workspace == nullptr || peaks == nullptr || points.count < 0 || points.count > kMaxEdgePoints) {
+    return Status::invalid_argument;
+  }
+  HoughWorkspace& w = *workspace;
+  if (!sort_points(frame, points, &w)) return Status::invalid_argument;
+  std::int32_t best[kPolarities] = {0, 0};
+  std::int32_t level[kPolarities][kPasses];
+  // As hough_transform's passes, each point only in the groups of its
+  // window; a pass no point votes in is not written (its level 0).
+  for (int pass = 0; pass < kPasses; ++pass) {
+    const Pass ps = pass_of(pass);
+    const PassWindows v[kPolarities] = {windows_of(w, ps, 0), windows_of(w, ps, 1)};
+    if (!v[0].empty() || !v[1].empty()) fill_tables(ps, w.tables);
+    for (int p = 0; p < kPolarities; ++p) {
+      level[p][pass] = v[p].empty() ? 0 : vote_pass(ps, v[p], frame == nullptr, &w.acc[p], best[p]);
+      if (level[p][pass] > best[p]) best[p] = level[p][pass];
+    }
+  }
+  for (int p = 0; p < kPolarities; ++p) {
+    const HoughPeak peak = best[p] > 0 ? first_peak(w.acc[p], level[p], best[p]) : HoughPeak{0, 0, 0};
+    peaks[p] = best[p] > 0 && frame != nullptr ? refine(peak, p, &w) : peak;
+  }
+  return Status::ok;
+}
+
+Status hough_transform_windowed(const Frame& frame, const EdgePoints& points, HoughWorkspace* workspace,
+                                HoughPeak peaks[kPolarities]) noexcept {
+  return hough_kernel::vote_windows(&frame, points, workspace, peaks);
+}
+
+}  // namespace turf
