@@ -22,12 +22,11 @@ constexpr int kBuckets = kHoughAngles + 1;
 // bisection on the sign of u_m x g, bracket it between two rows' directions
 // (0, 2, ..., 178 deg, and 180: row 0 reversed); then the nearer of the two.
 int gradient_row(const Frame& f, int x, int y) {
-  const int xl = x > 0 ? x - 1 : x, xr = x < kImageWidth - 1 ? x + 1 : x;
-  const std::uint8_t* up = f.y[y > 0 ? y - 1 : y];
-  const std::uint8_t* mid = f.y[y];
-  const std::uint8_t* down = f.y[y < kImageHeight - 1 ? y + 1 : y];
-  std::int32_t gx = (up[xr] + 2 * mid[xr] + down[xr]) - (up[xl] + 2 * mid[xl] + down[xl]);
-  std::int32_t gy = (down[xl] + 2 * down[x] + down[xr]) - (up[xl] + 2 * up[x] + up[xr]);
+  const std::uint8_t* at = &f.y[y][x];
+  const int l = x > 0 ? -1 : 0, r = x < kImageWidth - 1 ? 1 : 0;  // neighbours' offsets
+  const int u = y > 0 ? -kImageWidth : 0, d = y < kImageHeight - 1 ? kImageWidth : 0;
+  std::int32_t gx = (at[u + r] + 2 * at[r] + at[d + r]) - (at[u + l] + 2 * at[l] + at[d + l]);
+  std::int32_t gy = (at[d + l] + 2 * at[d] + at[d + r]) - (at[u + l] + 2 * at[u] + at[u + r]);
   if (gx == 0 && gy == 0) return kNoRow;
   if (gy < 0 || (gy == 0 && gx < 0)) gx = -gx, gy = -gy;
   const q14* c = kHoughTrig.cos;
@@ -63,9 +62,9 @@ Window window_of(const HoughWorkspace& w, int p, int r0, int r1) {
   const std::int16_t* f = w.first[p];
   const Terms* t = w.terms;
   const int a = r0 - kHoughWindowRows, b = r1 + kHoughWindowRows + 1;  // rows [a, b)
-  if (a < 0) return Window{{t + f[a + kHoughAngles], t + f[0]}, {t + f[kBuckets], t + f[b]}};
-  if (b > kHoughAngles) return Window{{t + f[a], t + f[0]}, {t + f[kBuckets], t + f[b - kHoughAngles]}};
-  return Window{{t + f[a], t + f[kNoRow]}, {t + f[b], t + f[kBuckets]}};
+  if (a >= 0 && b <= kHoughAngles) return Window{{t + f[a], t + f[kNoRow]}, {t + f[b], t + f[kBuckets]}};
+  const int first = a < 0 ? a + kHoughAngles : a, end = b > kHoughAngles ? b - kHoughAngles : b;
+  return Window{{t + f[first], t + f[0]}, {t + f[kBuckets], t + f[end]}};
 }
 
 template <int kPassPairs, bool kVoteAngle, bool kVoteMirror>
@@ -186,9 +185,10 @@ Status hough_kernel::vote_windows(const Frame* frame, const EdgePoints& points, 
   for (int pass = 0; pass < kPasses; ++pass) {
     const Pass ps = pass_of(pass);
     const PassWindows v[kPolarities] = {windows_of(w, ps, 0), windows_of(w, ps, 1)};
-    if (!v[0].empty() || !v[1].empty()) fill_tables(ps, w.tables);
+    const bool full = frame == nullptr;  // every row cleared and voted, as the thesis's accumulators
+    if (full || !v[0].empty() || !v[1].empty()) fill_tables(ps, w.tables);
     for (int p = 0; p < kPolarities; ++p) {
-      level[p][pass] = v[p].empty() ? 0 : vote_pass(ps, v[p], frame == nullptr, &w.acc[p], best[p]);
+      level[p][pass] = full || !v[p].empty() ? vote_pass(ps, v[p], full, &w.acc[p], best[p]) : 0;
       if (level[p][pass] > best[p]) best[p] = level[p][pass];
     }
   }
