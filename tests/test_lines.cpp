@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 #include "lines_fixtures.hpp"
@@ -210,6 +211,41 @@ TEST(Lines, ASegmentCrossingTheHorizonIsClippedOrUnusable) {
   seg.y0 = 35 * 256;
   seg.y1 = 36 * 256;
   EXPECT_EQ(observe_segment(seg, t, model, near, &o), Status::out_of_range);
+}
+
+// The windowed Hough's gradient row (lines.hpp): the row whose direction is
+// most nearly parallel to g, against trying all 90 rows, over every gradient
+// with both components within 96 and every 5th of each beyond (202 K of the
+// 4.2 M a Sobel can give; all 4.2 M agreed when the rule was written); bad
+// input refused.
+TEST(Lines, TheGradientRowIsTheNearestOfAllNinetyRows) {
+  long checked = 0;
+  int rows_seen[kHoughAngles] = {};
+  for (std::int32_t gx = -kSobelMax; gx <= kSobelMax; ++gx) {
+    for (std::int32_t gy = -kSobelMax; gy <= kSobelMax; ++gy) {
+      const bool small = std::abs(gx) <= 96 && std::abs(gy) <= 96;
+      if ((gx == 0 && gy == 0) || (!small && (gx % 5 != 0 || gy % 5 != 0))) continue;
+      int want = 0;
+      long top = -1;
+      for (int m = 0; m < kHoughAngles; ++m) {
+        const long dot = std::labs(long{kHoughTrig.cos[m]} * gx + long{kHoughTrig.sin[m]} * gy);
+        if (dot > top) top = dot, want = m;
+      }
+      std::int32_t got = -1;
+      ASSERT_EQ(gradient_row(gx, gy, &got), Status::ok);
+      ASSERT_EQ(got, want) << "g = (" << gx << ", " << gy << ")";
+      ++rows_seen[want];
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 200000);
+  for (int m = 0; m < kHoughAngles; ++m) EXPECT_GT(rows_seen[m], 0) << "row " << m;
+  std::int32_t row = -7;
+  EXPECT_EQ(gradient_row(0, 0, &row), Status::invalid_argument);
+  EXPECT_EQ(gradient_row(kSobelMax + 1, 3, &row), Status::invalid_argument);
+  EXPECT_EQ(gradient_row(3, -kSobelMax - 1, &row), Status::invalid_argument);
+  EXPECT_EQ(gradient_row(3, 4, nullptr), Status::invalid_argument);
+  EXPECT_EQ(row, -7);
 }
 
 }  // namespace

@@ -259,6 +259,11 @@ Status hough_transform(const EdgePoints& points, HoughWorkspace* workspace, Houg
 // voted holds anything. `frame` must be the one the points came from.
 // Statuses: as hough_transform's.
 constexpr int kHoughWindowRows = 8;
+// The gradient row's rule alone, for a gradient g = (gx, gy) (the Sobel's:
+// |gx|, |gy| <= kSobelMax). Statuses: invalid_argument (a null pointer, g =
+// 0, a component beyond kSobelMax; *row untouched).
+constexpr std::int32_t kSobelMax = 4 * 255;
+Status gradient_row(std::int32_t gx, std::int32_t gy, std::int32_t* row) noexcept;
 constexpr int kHoughRefineRows = 2;
 Status hough_transform_windowed(const Frame& frame, const EdgePoints& points, HoughWorkspace* workspace,
                                 HoughPeak peaks[kPolarities]) noexcept;

@@ -80,7 +80,7 @@ struct FrameInput {
 
 // Scratch of the three steps; its contents between calls mean nothing.
 // kFrameWorkspaceBytes = sizeof(FrameWorkspace): 86,180 bytes on the 32-bit
-// targets (the two Hough accumulators and their tables are 64,512 of it),
+// targets (the wall/line step, the two Hough accumulators and their tables, is 64,880 of it),
 // more where pointers are wider (the Hough's per-point table pointers).
 struct FrameWorkspace {
   LineWorkspace lines;

@@ -178,6 +178,38 @@ inline Terms terms_of(const EdgePoint& e, HoughWorkspace* w) {
   return Terms{&t.column[e.px], &t.row[e.py], &t.offset[0][axis][j]};
 }
 
+// The row m whose (kHoughTrig.cos[m], sin[m]) is most nearly parallel to g
+// (the largest |g . (cos, sin)|, the smallest m on a tie), for g != 0 with
+// |gx|, |gy| <= kSobelMax (every product < 2^25). With g turned into the
+// upper half-plane, its 45 deg sector and the ratio t = min / max of its
+// components give the angle within 0.12 row (atan t ~ 45 t + 15.65 t (1 - t)
+// deg, within 0.22 deg); of the three rows around that estimate, the largest
+// |g . (cos, sin)| is the nearest row of all 90.
+inline int nearest_row(std::int32_t gx, std::int32_t gy) {
+  if (gy < 0 || (gy == 0 && gx < 0)) gx = -gx, gy = -gy;
+  const std::int32_t ax = gx < 0 ? -gx : gx;
+  const bool steep = gy > ax;
+  const auto t = static_cast<std::int32_t>((static_cast<std::uint32_t>(steep ? ax : gy) << 12) /
+                                           static_cast<std::uint32_t>(steep ? gy : ax));  // q12, [0, 1]
+  // In 1/64 row: 45 deg is 22.5 rows (1440), 15.65 deg 7.8 rows (500).
+  constexpr std::int32_t kQuarter = 64 * kHoughAngles / 4;
+  const std::int32_t v = (kQuarter * t + 500 * ((t * (4096 - t)) >> 12)) >> 12;  // [0, kQuarter]
+  const std::int32_t angle =
+      gx >= 0 ? (steep ? 2 * kQuarter - v : v) : (steep ? 2 * kQuarter + v : 4 * kQuarter - v);
+  const int estimate = (angle + 32) >> 6;  // 0 .. 90
+  int best = 0;
+  std::int32_t top = -1;
+  for (int k = -1; k <= 1; ++k) {
+    int m = estimate + k;
+    m = m < 0 ? m + kHoughAngles : m >= kHoughAngles ? m - kHoughAngles : m;
+    const std::int32_t dot = kHoughTrig.cos[m] * gx + kHoughTrig.sin[m] * gy;
+    const std::int32_t size = dot < 0 ? -dot : dot;
+    if (size > top || (size == top && m < best)) top = size, best = m;
+  }
+  return best;
+}
+
+
 // The first cell of row m holding `votes`, as a peak; false if none does.
 inline bool peak_in_row(const HoughAccumulator& acc, int m, std::int32_t votes, HoughPeak* peak) {
   const HoughCount* row = acc.cells[m];

@@ -15,39 +15,15 @@ namespace {
 constexpr int kNoRow = kHoughAngles;      // the bucket of points without a gradient row
 constexpr int kBuckets = kHoughAngles + 1;
 
-// The row nearest the direction of the Sobel gradient of Y at (x, y) (the
-// border pixels repeated): the largest |g . (cos, sin)|, the smallest m on a
-// tie; kNoRow where g = 0. |g| <= 4 * 255 per axis, so every product < 2^25.
-// With g turned into the upper half-plane, its 45 deg sector, then a
-// bisection on the sign of u_m x g, bracket it between two rows' directions
-// (0, 2, ..., 178 deg, and 180: row 0 reversed); then the nearer of the two.
-int gradient_row(const Frame& f, int x, int y) {
+// The Sobel gradient of Y at (x, y), the border pixels repeated, and its
+// row (hough_kernel::nearest_row); kNoRow where it is 0.
+int sobel_row(const Frame& f, int x, int y) {
   const std::uint8_t* at = &f.y[y][x];
   const int l = x > 0 ? -1 : 0, r = x < kImageWidth - 1 ? 1 : 0;  // neighbours' offsets
   const int u = y > 0 ? -kImageWidth : 0, d = y < kImageHeight - 1 ? kImageWidth : 0;
-  std::int32_t gx = (at[u + r] + 2 * at[r] + at[d + r]) - (at[u + l] + 2 * at[l] + at[d + l]);
-  std::int32_t gy = (at[d + l] + 2 * at[d] + at[d + r]) - (at[u + l] + 2 * at[u] + at[u + r]);
-  if (gx == 0 && gy == 0) return kNoRow;
-  if (gy < 0 || (gy == 0 && gx < 0)) gx = -gx, gy = -gy;
-  const q14* c = kHoughTrig.cos;
-  const q14* s = kHoughTrig.sin;
-  // u_lo x g >= 0 > u_hi x g (or g at 90 deg exactly: row 45, found below).
-  constexpr int kSector = kHoughAngles / 4;  // 22: 44 deg, the last row below 45
-  const bool steep = gy > (gx < 0 ? -gx : gx);
-  int lo = gx >= 0 ? (steep ? kSector : 0) : (steep ? kHoughAngles / 2 : kHoughAngles - kSector - 1);
-  int hi = lo + kSector + 1;
-  while (hi - lo > 1) {
-    const int m = (lo + hi) >> 1;
-    if (c[m] * gy - s[m] * gx >= 0) {
-      lo = m;
-    } else {
-      hi = m;
-    }
-  }
-  const int top = hi == kHoughAngles ? 0 : hi;
-  const std::int32_t d_lo = c[lo] * gx + s[lo] * gy, d_top = c[top] * gx + s[top] * gy;
-  const std::int32_t a_lo = d_lo < 0 ? -d_lo : d_lo, a_top = d_top < 0 ? -d_top : d_top;
-  return a_top > a_lo || (a_top == a_lo && top < lo) ? top : lo;
+  const std::int32_t gx = (at[u + r] + 2 * at[r] + at[d + r]) - (at[u + l] + 2 * at[l] + at[d + l]);
+  const std::int32_t gy = (at[d + l] + 2 * at[d] + at[d + r]) - (at[u + l] + 2 * at[u] + at[u + r]);
+  return gx == 0 && gy == 0 ? kNoRow : nearest_row(gx, gy);
 }
 
 // The points of polarity p to vote in the rows r0 .. r1: gradient row within
@@ -83,7 +59,7 @@ bool sort_points(const Frame* frame, const EdgePoints& points, HoughWorkspace* w
   for (std::int32_t i = 0; i < points.count; ++i) {
     const EdgePoint& e = points.points[i];
     if (!take_point(e, w)) return false;
-    const int g = frame != nullptr ? gradient_row(*frame, e.px, e.py) : kNoRow;
+    const int g = frame != nullptr ? sobel_row(*frame, e.px, e.py) : kNoRow;
     w->gradient_row[i] = static_cast<std::uint8_t>(g);
     ++w->first[static_cast<int>(e.polarity)][g + 1];
   }
