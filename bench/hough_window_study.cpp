@@ -2,13 +2,14 @@
 // the host: if each edge point voted only the angles near its own edge's
 // normal, how often would the frame's readings stay those of the full Hough?
 //
-//   build/host/hough_window_study [STRIDE [RADIUS_PX]]   (make build/host/hough_window_study)
+//   build/host/hough_window_study [STRIDE [RADIUS_PX | sobel]]   (make build/host/hough_window_study)
 //
 // Every STRIDE-th frame of build/corpus.pack (default 1: all 2,703), the
 // default rules. A point's normal is estimated from the points of its
 // polarity within RADIUS_PX (default 2.5) of it: the principal axis of their
 // positions (in double; no estimate from fewer than 3 points: such a point
-// votes every angle). The windowed vote counts a point at angle m when m is
+// votes every angle); or, with `sobel`, the direction of the Sobel gradient
+// of Y at its pixel (the border pixels repeated; none where it is 0). The windowed vote counts a point at angle m when m is
 // within +-w of its estimate (m modulo 90, 2 deg a step), with the core's rho
 // (kHoughTrig, rounded half up); its peak is the first largest cell in (m,
 // rho) order, as hough_transform's. "Refined" then counts every point exactly
@@ -17,10 +18,13 @@
 // full Hough's when both are unusable, or both usable with lambda within 1 mm
 // and zeta within 0.1 deg (the test). Printed for each w: the share
 // of peaks at the same cell, of readings that agree, of frames whose readings
-// all agree, and the votes against the full Hough's 90 a point.
+// all agree, and the votes against the full Hough's 90 a point; then the same
+// shares for the core's hough_transform_windowed.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -43,6 +47,26 @@ int rho_of(const EdgePoint& e, int m) {
   return static_cast<int>((x16 * kHoughTrig.cos[m] + y16 * kHoughTrig.sin[m] + (1 << 17)) >> 18);
 }
 
+int row_of_deg(double deg) { return static_cast<int>(std::lround(std::fmod(deg + 360, 180) / 2)) % kHoughAngles; }
+
+// Each point's normal from the Sobel gradient of Y at its pixel, as
+// estimate_normals gives it.
+std::vector<int> sobel_normals(const Frame& f, const EdgePoints& points) {
+  const auto at = [&f](int x, int y) {
+    return static_cast<double>(f.y[std::clamp(y, 0, kImageHeight - 1)][std::clamp(x, 0, kImageWidth - 1)]);
+  };
+  std::vector<int> m(static_cast<std::size_t>(points.count), -1);
+  for (int i = 0; i < points.count; ++i) {
+    const int x = points.points[i].px, y = points.points[i].py;
+    const double gx = at(x + 1, y - 1) + 2 * at(x + 1, y) + at(x + 1, y + 1) - at(x - 1, y - 1) - 2 * at(x - 1, y) -
+                      at(x - 1, y + 1);
+    const double gy = at(x - 1, y + 1) + 2 * at(x, y + 1) + at(x + 1, y + 1) - at(x - 1, y - 1) - 2 * at(x, y - 1) -
+                      at(x + 1, y - 1);
+    if (gx != 0 || gy != 0) m[static_cast<std::size_t>(i)] = row_of_deg(std::atan2(gy, gx) * 180 / M_PI);
+  }
+  return m;
+}
+
 // Each point's normal as an angle index 0..89, or -1 without an estimate.
 std::vector<int> estimate_normals(const EdgePoints& points, double radius) {
   std::vector<int> m(static_cast<std::size_t>(points.count), -1);
@@ -59,8 +83,7 @@ std::vector<int> estimate_normals(const EdgePoints& points, double radius) {
     if (n < 3) continue;
     const double cxx = sxx / n - sx * sx / (n * n), cyy = syy / n - sy * sy / (n * n);
     const double cxy = sxy / n - sx * sy / (n * n);
-    const double normal_deg = std::fmod((0.5 * std::atan2(2 * cxy, cxx - cyy) + M_PI / 2) * 180 / M_PI + 360, 180);
-    m[static_cast<std::size_t>(i)] = static_cast<int>(std::lround(normal_deg / 2)) % kHoughAngles;
+    m[static_cast<std::size_t>(i)] = row_of_deg((0.5 * std::atan2(2 * cxy, cxx - cyy) + M_PI / 2) * 180 / M_PI);
   }
   return m;
 }
@@ -123,8 +146,8 @@ struct Tally {
 
 // One frame's peaks, each window, into the tally.
 void study_frame(const EdgePoints& points, const HoughPeak full[kPolarities], const CameraTransform& transform,
-                 const CameraModel& model, double radius, Tally* t) {
-  const std::vector<int> normal = estimate_normals(points, radius);
+                 const CameraModel& model, const Frame* sobel_of, double radius, Tally* t) {
+  const std::vector<int> normal = sobel_of != nullptr ? sobel_normals(*sobel_of, points) : estimate_normals(points, radius);
   bool frame_ok[kWindowCount], refined_ok[kWindowCount];
   for (int w = 0; w < kWindowCount; ++w) frame_ok[w] = refined_ok[w] = true;
   for (int p = 0; p < kPolarities; ++p) {
@@ -155,9 +178,13 @@ void study_frame(const EdgePoints& points, const HoughPeak full[kPolarities], co
 
 double percent(long a, long b) { return b > 0 ? 100.0 * static_cast<double>(a) / static_cast<double>(b) : 0; }
 
-void print(const Tally& t, double radius) {
-  std::printf("%ld frames, %ld peaks, %ld edge points; normals from the points within %.1f px\n", t.frames, t.peaks,
-              t.points, radius);
+void print(const Tally& t, bool sobel, double radius) {
+  std::printf("%ld frames, %ld peaks, %ld edge points; normals ", t.frames, t.peaks, t.points);
+  if (sobel) {
+    std::printf("from the Sobel gradient of Y at the point's pixel\n");
+  } else {
+    std::printf("from the points within %.1f px\n", radius);
+  }
   std::printf("%-8s %8s %8s %8s %8s | %8s %8s %8s %8s\n", "window", "cell", "reading", "frame", "votes", "cell",
               "reading", "frame", "votes");
   for (int w = 0; w < kWindowCount; ++w) {
@@ -176,9 +203,10 @@ void print(const Tally& t, double radius) {
 
 int main(int argc, char** argv) {
   const long stride = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 1;
-  const double radius = argc > 2 ? std::strtod(argv[2], nullptr) : 2.5;
+  const bool sobel = argc > 2 && std::strcmp(argv[2], "sobel") == 0;
+  const double radius = argc > 2 && !sobel ? std::strtod(argv[2], nullptr) : 2.5;
   if (argc > 3 || stride < 1 || !(radius > 0 && radius < 20)) {
-    std::fprintf(stderr, "usage: hough_window_study [STRIDE >= 1 [RADIUS_PX in (0, 20)]]\n");
+    std::fprintf(stderr, "usage: hough_window_study [STRIDE >= 1 [RADIUS_PX in (0, 20) | sobel]]\n");
     return 2;
   }
   bench::FramePack pack;
@@ -206,7 +234,7 @@ int main(int argc, char** argv) {
     }
     ++t.frames;
     t.points += points->count;
-    study_frame(*points, full, transform, model, radius, &t);
+    study_frame(*points, full, transform, model, sobel ? &f->frame : nullptr, radius, &t);
     HoughPeak windowed[kPolarities];
     if (hough_transform_windowed(f->frame, *points, hough.get(), windowed) != Status::ok) return 1;
     bool frame_same = true;
@@ -220,7 +248,7 @@ int main(int argc, char** argv) {
     }
     core.frame += frame_same;
   }
-  print(t, radius);
+  print(t, sobel, radius);
   std::printf("hough_transform_windowed (Sobel gradient, +-%d rows by voting group, refined +-%d): "
               "cell %.2f%%, reading %.2f%%, frame %.2f%%\n",
               kHoughWindowRows, kHoughRefineRows, percent(core.cell, t.peaks), percent(core.reading, t.peaks),

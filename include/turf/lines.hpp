@@ -254,19 +254,20 @@ Status hough_transform(const EdgePoints& points, HoughWorkspace* workspace, Houg
 // (the first in (m, rho) order) gives the refined rows, its m +-
 // kHoughRefineRows (modulo 90), which every point of the polarity votes
 // again in full; the peak is the largest cell of those rows, the first in
-// (m, rho) order. Only the peak is a full count: the other refined rows'
-// cells are, the unrefined rows hold windowed counts, and a row no point
-// voted holds anything. `frame` must be the one the points came from.
-// Statuses: as hough_transform's.
+// (m, rho) order. Only the refined rows hold full counts; the other rows
+// hold windowed counts, and a row no point voted holds whatever the
+// workspace held. `frame` must be the one the points came from. Statuses:
+// as hough_transform's.
 constexpr int kHoughWindowRows = 8;
+constexpr int kHoughRefineRows = 2;
+Status hough_transform_windowed(const Frame& frame, const EdgePoints& points, HoughWorkspace* workspace,
+                                HoughPeak peaks[kPolarities]) noexcept;
+
 // The gradient row's rule alone, for a gradient g = (gx, gy) (the Sobel's:
 // |gx|, |gy| <= kSobelMax). Statuses: invalid_argument (a null pointer, g =
 // 0, a component beyond kSobelMax; *row untouched).
 constexpr std::int32_t kSobelMax = 4 * 255;
 Status gradient_row(std::int32_t gx, std::int32_t gy, std::int32_t* row) noexcept;
-constexpr int kHoughRefineRows = 2;
-Status hough_transform_windowed(const Frame& frame, const EdgePoints& points, HoughWorkspace* workspace,
-                                HoughPeak peaks[kPolarities]) noexcept;
 
 // ------------------------------------------------------------------ segments
 

@@ -98,7 +98,7 @@ PassWindows windows_of(const HoughWorkspace& w, const Pass& ps, int p) {
 // paired: every point in both groups (no frame), voted a pair at a time.
 std::int32_t vote_pass(const Pass& ps, const PassWindows& v, bool paired, HoughAccumulator* acc, std::int32_t best) {
   HoughCount* first = &acc->cells[ps.m0][0];
-  HoughCount* second = &acc->cells[kHoughAngles - ps.m0 - ps.pairs + 1][0];
+  HoughCount* second = ps.mirror ? &acc->cells[kHoughAngles - ps.m0 - ps.pairs + 1][0] : nullptr;
   const std::int32_t start = best > 0 ? best : 1;
   std::int32_t want = start;
   clear_rows(first, ps.pairs * kHoughRhoCells);
