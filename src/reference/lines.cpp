@@ -181,10 +181,17 @@ HoughPeak first_largest(const std::vector<int>& cells, const std::vector<bool>& 
 WindowedHough hough_windowed(const Frame& frame, const std::vector<EdgePointD>& points, Flavour flavour) {
   WindowedHough h;
   const std::vector<std::pair<int, int>> groups = voting_groups();
-  const auto rho_of = [flavour](const EdgePointD& e, int m) {
+  // The cell of a point's vote at row m; -1 off the accumulator (only the
+  // ideal flavour could, as hough's).
+  const auto cell_of = [flavour](const EdgePointD& e, int m) {
     double c = 0, s = 0;
     trig(m, flavour, &c, &s);
-    return static_cast<int>(round_half_up(e.x * c + e.y * s));
+    const int rho = static_cast<int>(round_half_up(e.x * c + e.y * s));
+    return rho < kHoughRhoMin || rho > kHoughRhoMax ? -1 : m * kHoughRhoCells + rho - kHoughRhoMin;
+  };
+  const auto vote = [&h, &cell_of](int p, const EdgePointD& e, int m) {
+    const int cell = cell_of(e, m);
+    if (cell >= 0) ++h.hough.cells[p][static_cast<std::size_t>(cell)];
   };
   for (int p = 0; p < kPolarities; ++p) {
     h.hough.cells[p].assign(kHoughAngles * kHoughRhoCells, 0);
@@ -198,7 +205,7 @@ WindowedHough hough_windowed(const Frame& frame, const std::vector<EdgePointD>& 
       bool near = g == kHoughAngles;
       for (int m = r0; m <= r1; ++m) near = near || cyclic_distance(m, g) <= kHoughWindowRows;
       for (int m = r0; near && m <= r1; ++m) {
-        ++h.hough.cells[p][static_cast<std::size_t>(m * kHoughRhoCells + rho_of(e, m) - kHoughRhoMin)];
+        vote(p, e, m);
         h.voted[p][static_cast<std::size_t>(m)] = true;
       }
     }
@@ -213,8 +220,7 @@ WindowedHough hough_windowed(const Frame& frame, const std::vector<EdgePointD>& 
       refined[static_cast<std::size_t>(m)] = true;
       for (int r = 0; r < kHoughRhoCells; ++r) h.hough.cells[p][static_cast<std::size_t>(m * kHoughRhoCells + r)] = 0;
       for (const EdgePointD& e : points) {
-        if (static_cast<int>(e.polarity) != p) continue;
-        ++h.hough.cells[p][static_cast<std::size_t>(m * kHoughRhoCells + rho_of(e, m) - kHoughRhoMin)];
+        if (static_cast<int>(e.polarity) == p) vote(p, e, m);
       }
     }
     h.hough.peaks[p] = first_largest(h.hough.cells[p], refined);
