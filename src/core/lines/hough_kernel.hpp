@@ -1,6 +1,8 @@
-// Internal: the voting machinery both Houghs share (hough_transform,
-// hough_transform_windowed). Voting order and cost: docs/lines.md ("Hough
-// transform").
+// Internal: the voting machinery of vote_windows, the pass loop both Houghs
+// run (hough_transform, hough_transform_windowed; defined in
+// hough_transform_windowed.cpp), and the gradient row's rule (nearest_row,
+// also behind gradient_row). Voting order and cost: docs/lines.md ("Hough
+// transform", "The windowed Hough").
 #ifndef TURF_CORE_HOUGH_KERNEL_HPP
 #define TURF_CORE_HOUGH_KERNEL_HPP
 

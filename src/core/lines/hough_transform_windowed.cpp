@@ -154,6 +154,7 @@ Status hough_kernel::vote_windows(const Frame* frame, const EdgePoints& points, 
   }
   HoughWorkspace& w = *workspace;
   if (!sort_points(frame, points, &w)) return Status::invalid_argument;
+  const bool full = frame == nullptr;  // every row cleared and voted, as the thesis's accumulators
   std::int32_t best[kPolarities] = {0, 0};
   std::int32_t level[kPolarities][kPasses];
   // As hough_transform's passes, each point only in the groups of its
@@ -161,7 +162,6 @@ Status hough_kernel::vote_windows(const Frame* frame, const EdgePoints& points, 
   for (int pass = 0; pass < kPasses; ++pass) {
     const Pass ps = pass_of(pass);
     const PassWindows v[kPolarities] = {windows_of(w, ps, 0), windows_of(w, ps, 1)};
-    const bool full = frame == nullptr;  // every row cleared and voted, as the thesis's accumulators
     if (full || !v[0].empty() || !v[1].empty()) fill_tables(ps, w.tables);
     for (int p = 0; p < kPolarities; ++p) {
       level[p][pass] = full || !v[p].empty() ? vote_pass(ps, v[p], full, &w.acc[p], best[p]) : 0;
@@ -170,7 +170,7 @@ Status hough_kernel::vote_windows(const Frame* frame, const EdgePoints& points, 
   }
   for (int p = 0; p < kPolarities; ++p) {
     const HoughPeak peak = best[p] > 0 ? first_peak(w.acc[p], level[p], best[p]) : HoughPeak{0, 0, 0};
-    peaks[p] = best[p] > 0 && frame != nullptr ? refine(peak, p, &w) : peak;
+    peaks[p] = best[p] > 0 && !full ? refine(peak, p, &w) : peak;
   }
   return Status::ok;
 }
