@@ -77,8 +77,12 @@ struct CameraModel {
 };
 
 // Statuses: invalid_argument (a null pointer, a kind with no name, a size
-// below 2 pixels, a field of view outside (0, 120) deg, or one whose slopes
-// do not fit q36; *out untouched).
+// below 2 pixels or above 4096, a field of view outside (0, 120) deg, one
+// whose tangent (of half the angle for the pinhole, of all of it as printed)
+// is not in (0, 2), so at most 63.4 deg as printed, one whose slopes do not
+// fit q36, or a camera so wide that the ray (1, u, v) to an image corner is
+// 1.984 or longer, about 100 x 100 deg for a pinhole: the projection holds
+// rays in q30; *out untouched).
 Status make_camera_model(const CameraConstants& constants, CameraKind kind, CameraModel* out) noexcept;
 
 // ------------------------------------------------------------------ posture
