@@ -217,12 +217,14 @@ build/corpus-clean/index.json: $(CORPUS_DEPS)
 corpus: build/corpus/index.json build/corpus-clean/index.json
 
 # ------------------------------------------------------------ tests
-PURITY_OBJS := $(call objs,mipsel,$(PURITY_SRC))
-CHECK_CORE = toolchain/check-core $(call objs,mipsel,$(CORE_SRC)) && toolchain/check-core-selftest $(PURITY_OBJS)
+# Both byte orders: some core files branch on it (docs/embedding.md, "Purity").
+PURITY_OBJS := $(call objs,mipsel,$(PURITY_SRC)) $(call objs,mips,$(PURITY_SRC))
+CHECK_CORE = toolchain/check-core $(call objs,mipsel,$(CORE_SRC)) && toolchain/check-core $(call objs,mips,$(CORE_SRC)) && \
+  toolchain/check-core-selftest $(PURITY_OBJS)
 CYCLES_SELFTEST = toolchain/selftest/run build/mipsel/selftest/cycles_selftest
 
 # Everything is built first (in parallel with -j), then the checks run in order.
-test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftest build/host/cyclecount \
+test: build/mipsel/libturf.a build/mips/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftest build/host/cyclecount \
     build/host/turf $(foreach a,$(TEST_ARCHS),build/$(a)/turf_tests) build/corpus/index.json build/corpus-clean/index.json \
     $(FIRMWARES) build/corpus.pack $(FUZZ_PROGRAMS)
 	@$(CHECK_CORE)
@@ -239,7 +241,7 @@ test: build/mipsel/libturf.a $(PURITY_OBJS) build/mipsel/selftest/cycles_selftes
 asan: build/asan/turf_tests build/corpus/index.json build/corpus-clean/index.json
 	@toolchain/run-tests asan build/asan/turf_tests
 
-check-core: build/mipsel/libturf.a $(PURITY_OBJS)
+check-core: build/mipsel/libturf.a build/mips/libturf.a $(PURITY_OBJS)
 	@$(CHECK_CORE)
 
 # ------------------------------------------------------------ cycles
