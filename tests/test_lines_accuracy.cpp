@@ -65,11 +65,13 @@ TEST(LinesAccuracy, SubPixelPointsLieOnTheTrueEdges) {
   auto scratch = std::make_unique<EdgeWorkspace>();
   auto points = std::make_unique<EdgePoints>();
   Stats ours, centre, thesis;
-  long far_from_any = 0, total = 0;
+  // Points with no true edge within 1.5 px, in frames with and without a robot in the truth.
+  long far[2] = {0, 0}, total[2] = {0, 0};
   for (std::size_t i = 0; i < names.size(); i += static_cast<std::size_t>(testing::corpus_stride())) {
     ASSERT_TRUE(testing::load_corpus_file(kCleanCorpus, names[i], file.get(), &error)) << error;
     if (file->scenario == "random" || file->scenario == "robot_ahead") continue;  // the line scenes
     const std::vector<Edge> edges = truth_edges(file->side);
+    const int with_robots = file->side["truth"]["robots"].empty() ? 0 : 1;
     for (const LineParams* params : {&kDefaultLineParams, &kThesisLineParams}) {
       ASSERT_EQ(make_field_mask(file->frame, field.get()), Status::ok);
       ASSERT_EQ(extract_edge_points(file->frame, *field, *params, scratch.get(), points.get()), Status::ok);
@@ -91,9 +93,9 @@ TEST(LinesAccuracy, SubPixelPointsLieOnTheTrueEdges) {
           if (best != nullptr) thesis.d.push_back(d);
           continue;
         }
-        ++total;
+        ++total[with_robots];
         if (best == nullptr) {
-          ++far_from_any;
+          ++far[with_robots];
           continue;
         }
         ours.d.push_back(d);
@@ -105,13 +107,25 @@ TEST(LinesAccuracy, SubPixelPointsLieOnTheTrueEdges) {
   ours.sort();
   centre.sort();
   thesis.sort();
-  std::printf("  %zu edge points on true edges (%ld of %ld elsewhere): distance from the true edge, px\n"
+  std::printf("  %zu edge points on true edges; farther than 1.5 px from any: %ld of %ld in frames with robots,\n"
+              "  %ld of %ld without: distance from the true edge, px\n"
               "    sub-pixel (mixed pixel)  median %.3f  95%% %.3f  worst %.3f\n"
               "    eq. 2.3.2 on the boundary pixel (thesis)  median %.3f  95%% %.3f  worst %.3f\n"
               "    pixel centre (baseline)  median %.3f  95%% %.3f  worst %.3f\n",
-              ours.d.size(), far_from_any, total, ours.median(), ours.q95(), ours.worst(), thesis.median(),
+              ours.d.size(), far[1], total[1], far[0], total[0], ours.median(), ours.q95(), ours.worst(), thesis.median(),
               thesis.q95(), thesis.worst(), centre.median(), centre.q95(), centre.worst());
-  EXPECT_LE(ours.q95(), 0.15);
+  // docs/lines.md quotes the host's figures over every frame: median 0.019 px,
+  // 95 % 0.101 px (the MIPS runs' 1 frame in 10 give the same). The bounds
+  // leave about a quarter more.
+  EXPECT_LE(ours.median(), 0.025);
+  EXPECT_LE(ours.q95(), 0.125);
+  // The points off every true edge: in frames with robots, the robots' own
+  // edges (24 % of those frames' points); without, 13 of 77,700 points
+  // (0.017 %; on MIPS 4 of 8,205), at the top right of three touch frames
+  // (pan -30 deg), on something the truth's line edges do not list. A step
+  // that put points off the edges would raise both.
+  EXPECT_LE(far[0], total[0] / 1000) << "0.1 % of the points in frames without robots";
+  EXPECT_LE(far[1], total[1] * 3 / 10) << "30 % of the points in frames with robots";
   EXPECT_LT(ours.median(), centre.median());
   EXPECT_LT(ours.median(), thesis.median());
 }

@@ -138,10 +138,14 @@ TEST(LocalizationDifferential, EndToEndTheFixedFilterFollowsTheDoubleOne) {
               t.worst_norm, t.worst_norm_theta, med_core, t.sum_err_core / n, med_hcore, t.sum_herr_core / n, med_ref,
               t.sum_err_ref / n, med_href, t.sum_herr_ref / n);
   EXPECT_GT(t.lockstep, t.steps / 8);  // a re-placement decided differently near the ESS threshold ends it
-  EXPECT_LE(t.worst_lock_xy, 60.0);
-  EXPECT_LE(t.worst_lock_theta, 2.0);
-  EXPECT_LE(t.worst_norm, 5.0);
-  EXPECT_LE(t.worst_norm_theta, 5.0);
+  // Measured on the host's 16 walks (the MIPS runs take the first 6 of them):
+  // in step 19.2 mm and 0.90 deg, 1.49 and 0.39 spreads (docs/localization.md).
+  // The bounds are those plus half, the heading's spread 1.0 (it was 0.87 in
+  // an earlier state of the filter: it moves with the code more than the others).
+  EXPECT_LE(t.worst_lock_xy, 29.0);
+  EXPECT_LE(t.worst_lock_theta, 1.35);
+  EXPECT_LE(t.worst_norm, 2.25);
+  EXPECT_LE(t.worst_norm_theta, 1.0);
   // Fixed point costs no accuracy: the two filters' median errors agree within a quarter and 5 mm (0.5 deg).
   EXPECT_LE(med_core, 1.25 * med_ref + 5.0);
   EXPECT_LE(med_ref, 1.25 * med_core + 5.0);

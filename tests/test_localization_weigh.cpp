@@ -50,14 +50,16 @@ TEST(Localization, LineLikelihoodPeaksAtTheTruthAndFollowsEq4314) {
 TEST(Localization, ZetaDifferencesWrapAroundTheCircle) {
   // A reading at zeta = 179.9 deg against a candidate predicted at -179.9:
   // 0.2 deg apart, not 359.8 (spec NOTE).
-  const TruePose truth{0, 0, -90 - 0.1};  // facing down: touch line 1 (y = 900) is behind, at 180 - 0.1
+  const TruePose truth{0, 0, -90 - 0.1};  // facing down: touch line 1 (y = 900) is behind, at 180.1 = -179.9 deg
   const LineReading exact = exact_line_reading(truth, 0, LineKind::wall);
-  const LineReading off{LineKind::wall, exact.lambda, exact.zeta + angle_of(0.2)};
+  const LineReading off{LineKind::wall, exact.lambda, exact.zeta - angle_of(0.2)};
   likelihood_q31 a = 0, b = 0;
   const Pose at{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
   ASSERT_EQ(line_likelihood(at, exact, &a), Status::ok);
   ASSERT_EQ(line_likelihood(at, off, &b), Status::ok);
-  EXPECT_GT(deg_of(exact.zeta) * deg_of(off.zeta), -1e9);  // (both defined)
+  // The pair straddles +-180 deg: the candidate just above -180, the reading just below +180.
+  EXPECT_NEAR(deg_of(exact.zeta), -179.9, 1e-3);
+  EXPECT_NEAR(deg_of(off.zeta), 179.9, 1e-3);
   EXPECT_GT(b, a * 0.99);  // 0.2 deg is 0.05 sigma_zeta: exp(-0.001)
   EXPECT_LE(b, a);
 }
