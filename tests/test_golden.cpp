@@ -1,17 +1,20 @@
 // Across machines: the core's outputs must be the same bits on x86-64, mipsel
 // and big-endian mips. Each digest covers a function's results over its whole
-// test grid; the committed values were computed on the host, so this test
-// passing under qemu proves the three ISAs agree.
+// test grid; the values are pinned in tests/golden/digests.txt (computed on
+// the host), so this test passing under qemu proves the three ISAs agree, and
+// a change that moves every ISA alike fails it too.
 //
 // After an intended change of results, print the new digests with
 //   build/host/turf_tests --gtest_filter='Golden*' --gtest_also_run_disabled_tests
-// and review why they changed before updating kGolden.
+// and review why they changed before updating the file.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstdio>
-
+#include <fstream>
+#include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -32,8 +35,32 @@ namespace {
 struct Golden {
   const char* name;
   std::uint64_t (*compute)();
-  std::uint64_t expected;
 };
+
+constexpr const char* kPinnedDigests = "tests/golden/digests.txt";
+
+// The pinned digests, by name; false (and *error) when the file cannot be read
+// or a line is not "NAME 0xDIGEST".
+bool read_pinned(std::map<std::string, std::uint64_t>* out, std::string* error) {
+  std::ifstream in(kPinnedDigests);
+  if (!in) {
+    *error = std::string("cannot read ") + kPinnedDigests;
+    return false;
+  }
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string name, value, extra;
+    if (!(words >> name >> value) || (words >> extra) || value.size() != 18 || value.compare(0, 2, "0x") != 0 ||
+        value.find_first_not_of("0123456789abcdef", 2) != std::string::npos || out->count(name) != 0) {
+      *error = std::string(kPinnedDigests) + ":" + std::to_string(n) + ": not NAME 0x<16 hex digits>, once: " + line;
+      return false;
+    }
+    (*out)[name] = std::stoull(value.substr(2), nullptr, 16);
+  }
+  return true;
+}
 
 std::uint64_t digest_sincos() {
   Digest d;
@@ -322,35 +349,48 @@ std::uint64_t digest_process_frame() {
 }
 
 const Golden kGolden[] = {
-    {"sincos_q30", digest_sincos, 0x349031de6cbc5fa4ull},
-    {"atan2_angle", digest_atan2, 0x6f581003c23bf1f7ull},
-    {"isqrt32", digest_isqrt, 0x94b84877076b8bc4ull},
-    {"isqrt64", digest_isqrt64, 0x28199b62a38398faull},
-    {"exp_neg_q30", digest_exp, 0x343645cc10681431ull},
-    {"div_round", digest_division, 0x69a06fc93ebdeb13ull},
-    {"kHoughTrig", digest_tables, 0x67ccafcc9e2d799aull},
-    {"extract_lines", digest_lines, 0x9c95ce6bcb1c637cull},
-    {"extract_robots", digest_robots, 0x35e7bd4248a061a9ull},
-    {"extract_landmarks", digest_landmarks, 0x5782dea0b919ec47ull},
-    {"srl", digest_srl, 0x81916f9f21fe4feeull},
-    {"process_frame", digest_process_frame, 0x1c4850c85d33d491ull},
+    {"sincos_q30", digest_sincos},
+    {"atan2_angle", digest_atan2},
+    {"isqrt32", digest_isqrt},
+    {"isqrt64", digest_isqrt64},
+    {"exp_neg_q30", digest_exp},
+    {"div_round", digest_division},
+    {"kHoughTrig", digest_tables},
+    {"extract_lines", digest_lines},
+    {"extract_robots", digest_robots},
+    {"extract_landmarks", digest_landmarks},
+    {"srl", digest_srl},
+    {"process_frame", digest_process_frame},
 };
 
-// The corpus frames the extract_lines digest is over.
-constexpr std::uint64_t kGoldenLineFrames = 0x84073ec62a2cd7dcull;
+// The names the file holds beside kGolden's: the corpus, and the target
+// program's (tests/target/run compares those).
+constexpr const char* kCorpusDigest = "corpus_line_frames";
+bool checked_elsewhere(const std::string& name) { return name.compare(0, 8, "firmware") == 0; }
 
 TEST(Golden, CoreOutputsAreTheSameBitsOnEveryIsa) {
-  ASSERT_EQ(digest_line_frames().frames, kGoldenLineFrames)
+  std::map<std::string, std::uint64_t> pinned;
+  std::string error;
+  ASSERT_TRUE(read_pinned(&pinned, &error)) << error;
+  ASSERT_EQ(pinned.count(kCorpusDigest), 1u) << kPinnedDigests << " has no " << kCorpusDigest;
+  ASSERT_EQ(digest_line_frames().frames, pinned[kCorpusDigest])
       << "the corpus (build/corpus) is not the one the golden digest was made from: re-render it, or update the digests";
   for (const Golden& g : kGolden) {
-    EXPECT_EQ(g.compute(), g.expected) << g.name;
+    ASSERT_EQ(pinned.count(g.name), 1u) << kPinnedDigests << " has no " << g.name;
+    EXPECT_EQ(g.compute(), pinned[g.name]) << g.name;
+  }
+  // Every pinned name is checked by something: no stale entry.
+  for (const auto& p : pinned) {
+    bool known = p.first == kCorpusDigest || checked_elsewhere(p.first);
+    for (const Golden& g : kGolden) known = known || p.first == g.name;
+    EXPECT_TRUE(known) << kPinnedDigests << ": " << p.first << " is checked by nothing";
   }
 }
 
 TEST(Golden, DISABLED_PrintDigests) {
-  std::printf("    kGoldenLineFrames = 0x%016llxull\n", static_cast<unsigned long long>(digest_line_frames().frames));
+  std::printf("%s 0x%016llx\n", kCorpusDigest, static_cast<unsigned long long>(digest_line_frames().frames));
   for (const Golden& g : kGolden) {
-    std::printf("    {\"%s\", ..., 0x%016llxull},\n", g.name, static_cast<unsigned long long>(g.compute()));
+    std::printf("%s 0x%016llx\n", g.name, static_cast<unsigned long long>(g.compute()));
   }
 }
 

@@ -290,7 +290,9 @@ struct WeighResult {
 };
 
 // Eq. 4.2.1 for every particle: w_i <- w_i L_i, then rescaled by a power of
-// two so that the weights sum into [2^30, 2^31). When every product is 0
+// two so that the products' sum has its top bit at 2^30: each product shifted
+// down loses its fraction, so the weights sum into [2^30 - kParticleCount,
+// 2^31) (fuzz finding 18, docs/reliability.md). When every product is 0
 // the weights are left as they were and result->nonzero is 0: the reset
 // decides. The weights need not be normalized before.
 Status weigh_line(const LineReading& reading, ParticleFilter* filter, FilterWorkspace* workspace,

@@ -1,11 +1,12 @@
 // Fuzz target: the camera chain (camera.hpp) from raw integers:
 // make_camera_model, camera_transform, ground_point, image_tilt.
 // Properties: every status is one the function documents; a failed call
-// leaves its output untouched; the transform and the tilt agree with the
-// double reference (src/reference/camera_geometry) on every status, and where
-// both succeed to the test suite's bounds: 0.01 deg for the tilt (away from a
-// vertical optical axis; below), 0.1 mm for a field point within 3 m, plus
-// ground_point_far_error_mm beyond it (the ERS-1100's constants only).
+// leaves its output untouched; the transform, the tilt and the ground point
+// agree with the double reference (src/reference/camera_geometry) on every
+// status, and where both succeed to the test suite's bounds: 0.01 deg for
+// the tilt (away from a vertical optical axis; below), 0.1 mm for a field
+// point within 3 m, plus ground_point_far_error_mm beyond it (the ERS-1100's
+// constants only).
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -17,7 +18,9 @@
 namespace {
 
 // Image points, inside the image and a little beyond: ground_point's
-// statuses, and its field point against the reference's.
+// status against the reference's (exactly, as the test suite: 35 M executions
+// found no ray whose D the core's rounding decides otherwise), and its field
+// point against the reference's.
 void check_ground_points(turf::fuzz::Input* input, const turf::CameraTransform& t, const turf::CameraModel& model,
                          const turf::ref::Transform& exact, const turf::CameraConstants& constants,
                          turf::CameraKind kind, bool ers1100) {
@@ -30,12 +33,13 @@ void check_ground_points(turf::fuzz::Input* input, const turf::CameraTransform& 
     const Status gs = ground_point(t, model, x, y, &g);
     FUZZ_CHECK(is_one_of(gs, {Status::ok, Status::outside_image, Status::camera_below_ground, Status::ray_parallel,
                               Status::behind_camera, Status::overflow}));
+    double gx = 0, gy = 0;
+    const Status gr = ref::ground_point(exact, constants, kind, x / 256.0, y / 256.0, &gx, &gy);
+    FUZZ_CHECK(gs == gr);
     if (gs != Status::ok) {
       FUZZ_CHECK(g.x == 0x11111111 && g.y == 0x22222222);
       continue;
     }
-    double gx = 0, gy = 0;
-    const Status gr = ref::ground_point(exact, constants, kind, x / 256.0, y / 256.0, &gx, &gy);
     // Beyond 3 m the error grows as r^2 (finding 7 of docs/reliability.md), by
     // a bound derived for the ERS-1100's field of view only, from t31..t33
     // within 16 * 2^-30 of the exact values; the bound is linear in that error,

@@ -22,6 +22,7 @@
 #include <cstring>
 #include <memory>
 
+#include "../lines_observation_bounds.hpp"
 #include "fuzz_input.hpp"
 #include "reference/lines.hpp"
 #include "turf/lines.hpp"
@@ -108,54 +109,17 @@ void check_ranges(const LineResult& r, const LineParams& params) {
   FUZZ_CHECK(dz <= static_cast<std::int32_t>(kPairZeta.bam) && dz >= -static_cast<std::int32_t>(kPairZeta.bam));
 }
 
-// One observation against the reference's (its segment's decisions equal);
-// false where the statuses may differ and do. *bound: how far lambda may be
-// from the reference's (mm).
+// One observation against the reference's (its segment's decisions equal),
+// to tests/lines_observation_bounds.hpp's bounds; false where the statuses
+// may differ and do. *bound, *zeta_bound: how far lambda (mm) and zeta (deg)
+// may be from the reference's.
 bool check_observation(const LineObservation& o, const ref::ObservationD& qo, const LineParams& params,
                        double* bound, double* zeta_bound) {
-  // The segment's length on the field, mm (the reference's).
-  const double length = std::hypot(qo.end_mm[2] - qo.end_mm[0], qo.end_mm[3] - qo.end_mm[1]);
-  // degenerate_segment and too_short are decided on the core's 1/256 mm
-  // endpoints, the reference's on its own: where the endpoints meet the
-  // field closer than their error (0.1 mm each) or the segment's length is
-  // within 0.2 mm of min_length, either may say it (a fuzz finding: a
-  // segment 1/16 px and 0.004 mm long, seen from a lens 0.6 mm above the
-  // field, ok in one and degenerate in the other).
-  const std::initializer_list<Status> length_decisions{Status::ok, Status::degenerate_segment, Status::too_short};
-  if (o.status != qo.status && is_one_of(o.status, length_decisions) && is_one_of(qo.status, length_decisions)) {
-    const double core_length = std::hypot(o.end[1].x - o.end[0].x, o.end[1].y - o.end[0].y) / 16.0;
-    const double limit = params.min_length / 16.0;
-    FUZZ_CHECK(std::fmin(length, core_length) <= 0.2 || std::fabs(length - limit) <= 0.2);
-    return false;
-  }
-  FUZZ_CHECK(o.status == qo.status);
-  if (o.status != Status::ok) return true;
-  double dz = angle_to_deg_q16(o.zeta) / 65536.0 - qo.zeta_deg;
-  while (dz > 180) dz -= 360;
-  while (dz <= -180) dz += 360;
-  // The bounds of the corpus's segments, and beyond them what the endpoints'
-  // error (their 1/16 mm grid, ground_point's 0.1 mm) makes of a short one:
-  // zeta turns by about 0.2 mm / L (a fuzz finding: a one-pixel segment
-  // 3.7 mm long, zeta 0.09 deg off), and the line turns about a point of the
-  // segment, so lambda moves by up to that times the segment's farther end's
-  // distance from the robot (another: a 0.48 mm segment 346 mm away, lambda
-  // 1.0 mm off).
-  const double turn = length > 0 ? 0.2 / length : 3.2;  // radians
-  const double reach = std::fmax(std::hypot(qo.end_mm[0], qo.end_mm[1]), std::hypot(qo.end_mm[2], qo.end_mm[3]));
-  const double lambda = o.lambda / 16.0, lambda_bound = 0.5 + turn * reach;
-  *bound = lambda_bound;
-  FUZZ_CHECK(std::fabs(lambda - qo.lambda_mm) <= lambda_bound);
-  // A line through the robot's origin to within that bound has two normals:
-  // (lambda, zeta) and (-lambda, zeta + 180 deg) are the same line, and the
-  // core and the reference may take either (a fuzz finding: lambda 0 and
-  // 1.4 mm, zeta 179.3 deg apart).
-  if (std::fabs(dz) > 90.0 && lambda <= lambda_bound && qo.lambda_mm <= lambda_bound) {
-    FUZZ_CHECK(lambda + qo.lambda_mm <= lambda_bound);
-    dz -= std::copysign(180.0, dz);
-  }
-  *zeta_bound = 0.05 + turn * 180.0 / 3.14159265358979;
-  FUZZ_CHECK(std::fabs(dz) <= *zeta_bound);
-  return true;
+  const testing::ObservationComparison c = testing::compare_observation(o, qo, params);
+  FUZZ_CHECK(c.within());
+  *bound = c.lambda_bound_mm;
+  *zeta_bound = c.zeta_bound_deg;
+  return !c.length_decision_differs;
 }
 
 // The reference, end to end: every decision equal, the observations within bounds.

@@ -4,11 +4,11 @@
 // normalize_weights, replace_particles, reset_from_line, reset_from_landmark
 // (every ResetRule, and rules with no name), draw_from_*, estimate_pose,
 // effective_sample_size, srl_step, and the likelihoods against the double
-// reference.
+// reference (the landmark likelihood, the resets and the estimate: srl_reference_checks.hpp).
 // Properties: each status is from its function's documented set; a refused
 // call (invalid_argument, and domain_error where documented "nothing
 // changed") leaves the filter as it was; a successful predict leaves every
-// position within +-kPoseLimit; a weigh keeps the weights' sum in [2^30, 2^31)
+// position within +-kPoseLimit; a weigh keeps the weights' sum in [2^30 - N, 2^31)
 // (or leaves them when nothing explains the reading); normalize brings it to
 // within 2 kParticleCount below kWeightTotal; the effective sample size is in
 // [0, kParticleCount]; the estimate's mean lies within the weighted
@@ -22,6 +22,7 @@
 #include <cstring>
 
 #include "fuzz_input.hpp"
+#include "srl_reference_checks.hpp"
 #include "reference/localization.hpp"
 #include "turf/localization.hpp"
 
@@ -29,7 +30,7 @@ namespace {
 
 using namespace turf;
 
-ParticleFilter g_filter, g_before;
+ParticleFilter g_filter, g_before, g_mid;
 FilterWorkspace g_workspace;
 
 FilterParams params_from(fuzz::Input* in) {
@@ -95,7 +96,8 @@ void check_weigh(Status s, const WeighResult& w, std::uint64_t sum_before, bool 
       FUZZ_CHECK(g_filter.particles[i].weight == g_before.particles[i].weight >> shift);
     }
   } else {
-    FUZZ_CHECK(sum >= (1u << 30) && sum < (1u << 31));
+    // Each product shifted down loses its fraction: up to N units below 2^30 (finding 18).
+    FUZZ_CHECK(sum + kParticleCount > (1u << 30) && sum < (1u << 31));
   }
 }
 
@@ -143,15 +145,48 @@ void check_predict(fuzz::Input* in) {
 
 // A weigh of reading r (needs_params: see check_weigh), then the reset from
 // the same reading.
-template <typename Reading, typename Weigh, typename Reset>
-void check_weigh_and_reset(const Reading& r, Weigh weigh, Reset reset, std::uint64_t sum_before, bool needs_params,
+// The reset is replayed from the public draws and compared with the
+// reference's (srl_reference_checks.hpp).
+template <typename Reading, typename Weigh, typename Reset, typename CoreDraw, typename RefDraw, typename ExtraSlack>
+void check_weigh_and_reset(const Reading& r, Weigh weigh, Reset reset, ResetRule rule, CoreDraw core_draw,
+                           RefDraw ref_draw, ExtraSlack extra_slack, std::uint64_t sum_before, bool needs_params,
                            bool ok_params) {
   WeighResult w{};
   check_weigh(weigh(r, &g_filter, &g_workspace, &w), w, sum_before, needs_params, ok_params);
+  g_mid = g_filter;
   std::int32_t replaced = -1;
   const Status s = reset(r, w, &g_filter, &replaced);
   FUZZ_CHECK(fuzz::is_one_of(s, {Status::ok, Status::out_of_range, Status::invalid_argument}));
   FUZZ_CHECK(s == Status::invalid_argument || (replaced >= 0 && replaced <= kParticleCount));
+  if (s != Status::invalid_argument) {
+    fuzz::check_reset(r, w, rule, g_mid, g_filter, replaced, s, core_draw, ref_draw, extra_slack);
+  }
+}
+void check_line_weigh_and_reset(const LineReading& r, std::uint64_t sum_before, bool ok_params) {
+  const auto core_draw = [](const LineReading& q, const FilterParams& p, Rng* rng, Pose* out) {
+    return draw_from_line(q, p.draw_attempts, rng, out);
+  };
+  const auto ref_draw = [](const LineReading& q, const FilterParams& p, Rng* rng, ref::PoseD* out) {
+    return ref::draw_from_line(ref::from_core(q), p.draw_attempts, rng, out);
+  };
+  const auto sigma_rounding = [](const LineReading&, const ref::PoseD&) { return 0.1; };
+  check_weigh_and_reset(r, weigh_line, reset_from_line, g_filter.params.line_reset, core_draw, ref_draw, sigma_rounding,
+                        sum_before, false, ok_params);
+}
+void check_landmark_weigh_and_reset(const LandmarkReading& r, std::uint64_t sum_before, bool ok_params) {
+  const auto core_draw = [](const LandmarkReading& q, const FilterParams& p, Rng* rng, Pose* out) {
+    return draw_from_landmark(q, p, p.draw_attempts, rng, out);
+  };
+  const auto ref_draw = [](const LandmarkReading& q, const FilterParams& p, Rng* rng, ref::PoseD* out) {
+    return ref::draw_from_landmark(ref::from_core(q), p, p.draw_attempts, rng, out);
+  };
+  // One step of predict's grid (2 pi / 2048 rad) at the point's distance from the landmark.
+  const auto one_step = [](const LandmarkReading& q, const ref::PoseD& p) {
+    const Landmark& l = kLandmarks[q.landmark];
+    return std::hypot(p.x - l.x / 65536.0, p.y - l.y / 65536.0) * 2 * M_PI / 2048;
+  };
+  check_weigh_and_reset(r, weigh_landmark, reset_from_landmark, g_filter.params.reset, core_draw, ref_draw, one_step,
+                        sum_before, true, ok_params);
 }
 
 void check_normalize(std::uint64_t sum_before) {
@@ -179,6 +214,7 @@ void check_estimate() {
   }
   FUZZ_CHECK(e.mean.x >= x0 - 1 && e.mean.x <= x1 + 1 && e.mean.y >= y0 - 1 && e.mean.y <= y1 + 1);
   FUZZ_CHECK(e.sd_x >= 0 && e.sd_y >= 0 && e.sd_theta_deg_q16 >= 0 && e.sd_theta_deg_q16 <= 180 * kQ16One);
+  fuzz::check_estimate(g_filter, e);
 }
 
 void check_step(fuzz::Input* in, bool ok_params) {
@@ -277,12 +313,10 @@ void check_operation(fuzz::Input* in, const FilterParams& params) {
   g_before = g_filter;
   const std::uint64_t sum_before = weight_sum();
   const bool ok_params = check_filter_params(g_filter.params) == Status::ok;
-  switch (in->u8() % 11) {
+  switch (in->u8() % 12) {
     case 0: check_predict(in); break;
-    case 1: check_weigh_and_reset(line_from(in), weigh_line, reset_from_line, sum_before, false, ok_params); break;
-    case 2:
-      check_weigh_and_reset(landmark_from(in), weigh_landmark, reset_from_landmark, sum_before, true, ok_params);
-      break;
+    case 1: check_line_weigh_and_reset(line_from(in), sum_before, ok_params); break;
+    case 2: check_landmark_weigh_and_reset(landmark_from(in), sum_before, ok_params); break;
     case 3: check_normalize(sum_before); break;
     case 4: {
       const Status s = replace_particles(&g_filter, &g_workspace);
@@ -301,6 +335,7 @@ void check_operation(fuzz::Input* in, const FilterParams& params) {
     case 7: check_step(in, ok_params); break;
     case 8: check_draw(in); break;
     case 9: check_likelihood(in); break;
+    case 10: fuzz::check_landmark_likelihood(pose_from(in), landmark_from(in), g_filter.params); break;
     default: check_unnamed_reset(in, params); break;
   }
 }

@@ -1,6 +1,7 @@
 // Internal: eq. 4.2.1 over the filter, w_i <- w_i L_i, from the likelihoods a
 // weigh step put in the workspace, rescaled so that the weights keep 31 bits
-// (their sum in [2^30, 2^31)); and the weighted mean likelihood Lenser's reset reads.
+// (their sum in [2^30 - kParticleCount, 2^31): each product shifted down loses
+// its fraction); and the weighted mean likelihood Lenser's reset reads.
 #ifndef TURF_CORE_WEIGHT_UPDATE_HPP
 #define TURF_CORE_WEIGHT_UPDATE_HPP
 
