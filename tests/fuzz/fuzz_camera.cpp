@@ -3,10 +3,11 @@
 // Properties: every status is one the function documents; a failed call
 // leaves its output untouched; the transform, the tilt and the ground point
 // agree with the double reference (src/reference/camera_geometry) on every
-// status, and where both succeed to the test suite's bounds: 0.01 deg for
-// the tilt (away from a vertical optical axis; below), 0.1 mm for a field
-// point within 3 m, plus ground_point_far_error_mm beyond it (the ERS-1100's
-// constants only).
+// status (the ground point's except where the core's rounding decides it:
+// statuses_within_rounding, fuzz finding 19), and where both succeed to the
+// test suite's bounds: 0.01 deg for the tilt (away from a vertical optical
+// axis; below), 0.1 mm for a field point within 3 m, plus
+// ground_point_far_error_mm beyond it (the ERS-1100's constants only).
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -17,10 +18,42 @@
 
 namespace {
 
+// Where ground_point's status may differ from the reference's (finding 19:
+// D = 4.96e-8, 53 units of 2^-30, behind the lens in the reference and in
+// front, 1,700 km away, in the core, from a raw head state): the core
+// holds t31..t33 in q30 and the ray (1, u, v) in q30, so its D = t31 + t32 u +
+// t33 v (eq. 3.5.4) is within e = (3 m + 2) 2^-30 of the exact one, with m
+// the entries' largest error in units of 2^-30 (|u|, |v| < 1 for the
+// ERS-1100, below 2 for any model make_camera_model takes). Within e of 0
+// the ray may be parallel, behind or in front in either; where x_c = -t34 / D
+// is within that relative error of the 8.4 km limit, overflow or not in
+// either; t34 within 2^-16 mm (its q16) of 0, below the ground or not.
+bool statuses_within_rounding(turf::Status core, turf::Status exact_status, const turf::CameraTransform& t,
+                              const turf::ref::Transform& exact, const turf::CameraConstants& constants,
+                              turf::CameraKind kind, turf::subpx_q8 x, turf::subpx_q8 y) {
+  using turf::Status;
+  const auto ray_status = [](Status s) {
+    return s == Status::ok || s == Status::ray_parallel || s == Status::behind_camera || s == Status::overflow;
+  };
+  const double t34 = exact.t[2][3];
+  if ((core == Status::camera_below_ground || exact_status == Status::camera_below_ground) &&
+      std::fabs(t34) <= 0x1p-16) {
+    return true;
+  }
+  if (!ray_status(core) || !ray_status(exact_status)) return false;
+  double m = 0;
+  for (int a = 0; a < 3; ++a) m = std::fmax(m, std::fabs(t.r[2][a] - exact.t[2][a] * 0x1p30));
+  const double e = (3 * (m + 1) + 2) * 0x1p-30;
+  double u = 0, v = 0;
+  turf::ref::camera_ray(constants, kind, x / 256.0, y / 256.0, &u, &v);
+  const double d = exact.t[2][0] + exact.t[2][1] * u + exact.t[2][2] * v;
+  if (std::fabs(d) <= e) return true;
+  const double xc = -t34 / d, limit = 2147483648.0 / 256.0;  // x_c in mm, the core's 1/256 mm range
+  return std::fabs(xc - limit) <= std::fabs(xc) * (e / std::fabs(d) + 1e-9);
+}
+
 // Image points, inside the image and a little beyond: ground_point's
-// status against the reference's (exactly, as the test suite: 35 M executions
-// found no ray whose D the core's rounding decides otherwise), and its field
-// point against the reference's.
+// statuses against the reference's, and its field point against the reference's.
 void check_ground_points(turf::fuzz::Input* input, const turf::CameraTransform& t, const turf::CameraModel& model,
                          const turf::ref::Transform& exact, const turf::CameraConstants& constants,
                          turf::CameraKind kind, bool ers1100) {
@@ -35,7 +68,7 @@ void check_ground_points(turf::fuzz::Input* input, const turf::CameraTransform& 
                               Status::behind_camera, Status::overflow}));
     double gx = 0, gy = 0;
     const Status gr = ref::ground_point(exact, constants, kind, x / 256.0, y / 256.0, &gx, &gy);
-    FUZZ_CHECK(gs == gr);
+    FUZZ_CHECK(gs == gr || statuses_within_rounding(gs, gr, t, exact, constants, kind, x, y));
     if (gs != Status::ok) {
       FUZZ_CHECK(g.x == 0x11111111 && g.y == 0x22222222);
       continue;
