@@ -63,7 +63,7 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 # Order-only prerequisite that installs what an arch needs (toolchain/setup).
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
-.PHONY: all test check asan fuzz setup-fuzz check-core corpus size install uninstall bench cycles cycles-selftest demo experiments \
+.PHONY: all test check asan fuzz setup-fuzz check-core corpus size install uninstall bench cycles cycles-selftest demo experiments soak \
   accuracy docs docs-check numerics-table plots pictures clean \
   setup-gtest setup-cross setup-bench setup-plots setup-host
 all: $(HOST_LIBS_host) build/host/turf
@@ -376,6 +376,14 @@ $(ACCURACY_DIR)/done: build/host/turf build/corpus/index.json build/corpus-clean
 	@touch $@
 accuracy: $(ACCURACY_DIR)/done
 	@cat $(ACCURACY_DIR).log
+
+# The soak (docs/reliability.md, "Soak"): SOAK_MINUTES simulated minutes of the
+# closed loop in frames mode, one process_frame call a frame, every call checked;
+# the report in build/soak/results.json. A short version runs in make test.
+SOAK_MINUTES := 120
+soak: build/host/turf
+	build/host/turf simulate soak --minutes $(SOAK_MINUTES) -o build/soak > /dev/null && \
+	  jq -c '{frames, faults, statuses, windows: [.windows[] | {from_min, error_median_mm, error_p90_mm}]}' build/soak/results.json
 
 # The thesis's task experiments in closed loop (turf simulate: return,
 # avoid-lines, avoid-robots) in both observation modes, 10 and 500 runs, and

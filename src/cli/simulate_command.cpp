@@ -1,6 +1,7 @@
-// turf simulate return|avoid-lines|avoid-robots [options]: the thesis's task
-// experiments in closed loop (sec. 5.4, 6.2, 6.3) through the whole of turf;
-// docs/experiments.md describes every output and assumption.
+// turf simulate return|avoid-lines|avoid-robots|soak [options]: the thesis's
+// task experiments in closed loop (sec. 5.4, 6.2, 6.3) through the whole of
+// turf, and the soak; docs/experiments.md and docs/reliability.md describe
+// every output and assumption.
 #include <csignal>
 #include <cstdio>
 
@@ -9,6 +10,7 @@
 #include "eval/field_picture.hpp"
 #include "eval/parallel.hpp"
 #include "eval/return_experiment.hpp"
+#include "sim/soak_task.hpp"
 #include "host/camera_state.hpp"
 #include "host/files.hpp"
 
@@ -31,8 +33,9 @@ struct SimulateOptions {
   ResetRule line_reset = kDefaultFilterParams.line_reset;
   // The filter's landmark noise model (FilterParams); negative: the library's default.
   double landmark_bearing_sd_deg = -1, landmark_distance_sd = -1;
-  // avoid-*
+  // avoid-*, soak
   double minutes = -1;  // -1: the task's default
+  double window_minutes = 20;  // soak
 };
 
 // A progress line on stderr, rewritten in place.
@@ -147,6 +150,54 @@ int avoidance_task(const SimulateOptions& o, bool lines) {
   return print_json(out);
 }
 
+// The soak (docs/reliability.md): its counts, faults and error windows.
+int soak_task(const SimulateOptions& o) {
+  sim::SoakOptions so;
+  so.seed = o.seed;
+  so.minutes = o.minutes > 0 ? o.minutes : 120;
+  so.window_minutes = o.window_minutes;
+  so.progress = [&o, &so](long frame, double t) {
+    if (frame % 120 == 0) progress(o, "soak: " + eval::fmt(t / 60, 0) + " of " + eval::fmt(so.minutes, 0) + " min");
+  };
+  sim::SoakReport r;
+  std::string why;
+  const bool ran = sim::run_soak(so, &r, &why);
+  progress_done(o);
+  if (!ran) return fail("run_failed", why);
+  Json windows = Json::array();
+  for (const sim::SoakWindow& w : r.windows) {
+    windows.push_back(Json{{"from_min", w.from_min}, {"to_min", w.to_min}, {"frames", w.frames},
+                           {"error_median_mm", w.median_mm}, {"error_p90_mm", w.p90_mm}, {"error_worst_mm", w.worst_mm},
+                           {"heading_median_deg", w.median_deg}, {"heading_p90_deg", w.p90_deg}});
+  }
+  char digest[19];
+  std::snprintf(digest, sizeof digest, "0x%016llx", static_cast<unsigned long long>(r.digest));
+  const Json out{{"task", "soak"},
+                 {"seed", o.seed},
+                 {"minutes", so.minutes},
+                 {"frames", r.frames},
+                 {"faults", r.faults},
+                 {"first_faults", r.first_faults},
+                 {"estimate_outside_field", r.estimate_outside},
+                 {"estimate_outside_worst_mm", r.estimate_outside_worst_mm},
+                 {"statuses", r.statuses},
+                 {"line_readings", r.line_readings},
+                 {"landmark_readings", r.landmark_readings},
+                 {"robots_seen", r.robots_seen},
+                 {"replaced", r.replaced},
+                 {"wall_contacts", r.wall_contacts},
+                 {"collisions", r.collisions},
+                 {"windows", windows},
+                 {"stable", r.stable},
+                 {"digest", digest}};
+  if (!o.out_dir.empty() &&
+      (!host::make_dir(o.out_dir, &why) || !host::write_file(o.out_dir + "/results.json", host::dump_json(out) + "\n", &why))) {
+    return fail("cannot_write", why);
+  }
+  const int printed = print_json(out);
+  return r.faults > 0 || !r.stable ? 1 : printed;  // a broken promise or a drifting error fails the run
+}
+
 void add_return_options(CLI::App* app, SimulateOptions* o) {
   add_choice(app, "--condition", &o->condition, sim::kReturnConditionNames,
              "what the filter is given: odometry alone, landmarks, walls/lines or both (default lines)");
@@ -222,6 +273,17 @@ void add_simulate_command(CLI::App* app, int* exit_status) {
         ->check(CLI::Range(0.001, 600.0));
     avoid->callback([o, exit_status, lines] { *exit_status = avoidance_task(*o, lines); });
   }
+  CLI::App* soak = app->add_subcommand(
+      "soak", wrap("wander the field for hours in frames mode, one process_frame call a step, every call checked "
+                   "against the library's promises; the localization error by window (docs/reliability.md, \"Soak\"). Exit "
+                   "status 1 when a frame broke one, or when the last window's error is not within 1.5 times the first's"));
+  soak->add_option("--minutes", o->minutes, "simulated minutes (default 120: 14,400 frames)")
+      ->type_name("M")
+      ->check(CLI::Range(0.01, 6000.0));
+  soak->add_option("--window", o->window_minutes, "the error's windows, minutes (default 20)")
+      ->type_name("M")
+      ->check(CLI::Range(0.01, 6000.0));
+  soak->callback([o, exit_status] { *exit_status = soak_task(*o); });
   for (CLI::App* task : app->get_subcommands([](const CLI::App*) { return true; })) task->fallthrough();
 }
 

@@ -68,14 +68,9 @@ Command return_decision(const ReturnOptions& o, const Estimate& e, const RobotMe
 // The true motion of command c: blocked by the standing robot or a wall.
 void walk_blocked(const Command& c, const GaitModel& model, const Gait& gait, Random* gait_rng, FieldPose* truth,
                   ReturnRun* out) {
-  const FieldPose moved = walk(*truth, c, model, gait, gait_rng);
-  if (footprints_overlap(moved, kStandingRobot)) {
-    ++out->collisions;
-  } else if (!inside_field(q4_of_mm(moved.x_mm), q4_of_mm(moved.y_mm))) {
-    ++out->wall_contacts;
-  } else {
-    *truth = moved;
-  }
+  const Blocked b = walk_unless_blocked(c, model, gait, kStandingRobot, gait_rng, truth);
+  out->collisions += b == Blocked::by_robot ? 1 : 0;
+  out->wall_contacts += b == Blocked::by_wall ? 1 : 0;
 }
 
 // The head (sec. 6.3): t = 25 while measuring landmarks, -10 otherwise;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/view.hpp"
+
 namespace turf {
 namespace sim {
 
@@ -68,6 +70,15 @@ Angle angle_of_deg(double deg) {
   return angle_from_deg_q16(static_cast<std::int32_t>(std::floor(wrap_deg(deg) * 65536.0 + 0.5)));
 }
 mm_q4 q4_of_mm(double mm) { return static_cast<mm_q4>(std::floor(mm * kMmOne + 0.5)); }
+
+Blocked walk_unless_blocked(const Command& c, const GaitModel& model, const Gait& gait, const FieldPose& obstacle,
+                            Random* rng, FieldPose* pose) {
+  const FieldPose moved = walk(*pose, c, model, gait, rng);
+  if (footprints_overlap(moved, obstacle)) return Blocked::by_robot;
+  if (!inside_field(q4_of_mm(moved.x_mm), q4_of_mm(moved.y_mm))) return Blocked::by_wall;
+  *pose = moved;
+  return Blocked::no;
+}
 
 }  // namespace sim
 }  // namespace turf

@@ -7,6 +7,7 @@
 #define TURF_SIM_WALKER_HPP
 
 #include <array>
+#include <cstdint>
 
 #include "sim/random.hpp"
 #include "sim/world.hpp"
@@ -69,6 +70,13 @@ Gait draw_gait(const GaitModel& model, Random* rng);
 
 // The true motion of one command (standing still: none).
 FieldPose walk(const FieldPose& pose, const Command& c, const GaitModel& model, const Gait& gait, Random* rng);
+
+// The true motion of command c, unless it would put the robot's footprint on
+// `obstacle`'s (another robot standing) or outside the walls: then the robot
+// stays where it is (its odometry still says it walked).
+enum class Blocked : std::uint8_t { no, by_robot, by_wall };
+Blocked walk_unless_blocked(const Command& c, const GaitModel& model, const Gait& gait, const FieldPose& obstacle,
+                            Random* rng, FieldPose* pose);
 
 // A point of the robot frame before command c, in the frame after it (the
 // command as the robot believes it walked): how a robot carries what it saw.
