@@ -231,7 +231,7 @@ test: build/mipsel/libturf.a build/mips/libturf.a $(PURITY_OBJS) build/mipsel/se
 	@$(CYCLES_SELFTEST)
 	@set -o pipefail; tools/check-sizes | sed 's/^/sizes: /'
 	@tests/cli/run build/host/turf
-	@tests/target/run build/corpus.pack $(FIRMWARES) build/mipsel/src/core
+	@tests/target/run build/corpus.pack $(FIRMWARES) build/mipsel/src/core build/host/turf
 	@tests/install/run build/corpus/table51_d100_p+00_t-15.pam
 	@$(SIZE_REPORT)
 	@FUZZ_SEED=$(FUZZ_SEED) toolchain/fuzz-run $(FUZZ_SECONDS) $(FUZZ_TARGETS)
@@ -379,11 +379,24 @@ accuracy: $(ACCURACY_DIR)/done
 
 # The soak (docs/reliability.md, "Soak"): SOAK_MINUTES simulated minutes of the
 # closed loop in frames mode, one process_frame call a frame, every call checked;
-# the report in build/soak/results.json. A short version runs in make test.
+# the report in build/soak/results.json; then its frames and odometry
+# (build/soak/frames.pack, 21 KB a frame) through the target program on the
+# host and under qemu (mipsel with the stack watermark, mips): the same bytes.
+# A short version runs in make test (Soak.*, tests/target/run).
 SOAK_MINUTES := 120
-soak: build/host/turf
-	build/host/turf simulate soak --minutes $(SOAK_MINUTES) -o build/soak > /dev/null && \
-	  jq -c '{frames, faults, statuses, windows: [.windows[] | {from_min, error_median_mm, error_p90_mm}]}' build/soak/results.json
+soak: build/host/turf build/host/turf_firmware build/mipsel/turf_firmware build/mips/turf_firmware
+	@mkdir -p build/soak
+	@build/host/turf simulate soak --minutes $(SOAK_MINUTES) --pack build/soak/frames.pack -o build/soak > /dev/null; \
+	  rc=$$?; jq -c '{frames, faults, statuses, estimate_outside_field, stable, digest}' build/soak/results.json; \
+	  jq -r '.windows[] | "  \(.from_min)-\(.to_min) min: median \(.error_median_mm) mm, 90 % \(.error_p90_mm) mm"' \
+	    build/soak/results.json; [ $$rc -eq 0 ]
+	@build/host/turf_firmware < build/soak/frames.pack > build/soak/target_host.txt
+	@toolchain/qemu-run mipsel build/mipsel/turf_firmware --watermark < build/soak/frames.pack \
+	  > build/soak/target_mipsel.txt 2> build/soak/target_mipsel.err
+	@toolchain/qemu-run mips build/mips/turf_firmware < build/soak/frames.pack > build/soak/target_mips.txt
+	@cmp build/soak/target_host.txt build/soak/target_mipsel.txt && cmp build/soak/target_host.txt build/soak/target_mips.txt && \
+	  echo "soak: the target program gives the host's bytes on mipsel and mips: $$(grep digest build/soak/target_host.txt)" && \
+	  sed -n 's/^turf_firmware: stack: /soak: mipsel stack: /p' build/soak/target_mipsel.err
 
 # The thesis's task experiments in closed loop (turf simulate: return,
 # avoid-lines, avoid-robots) in both observation modes, 10 and 500 runs, and

@@ -13,6 +13,11 @@
 //   (88 x 60 bytes each, row-major): sizeof(Frame) bytes.
 // The target program (src/target/firmware.cpp) reads the same records from
 // its standard input.
+//
+// "TURFFP02" (the soak's frames, `turf simulate soak --pack`): the same, with
+// three more int32 after the camera kind, the odometry of the step walked
+// before the frame (dx, dy in mm_q4, dtheta in binary angle units), which the
+// target program then uses instead of its fixed step.
 #ifndef TURF_BENCH_FRAME_PACK_HPP
 #define TURF_BENCH_FRAME_PACK_HPP
 
@@ -21,13 +26,16 @@
 
 #include "turf/camera.hpp"
 #include "turf/frame.hpp"
+#include "turf/localization.hpp"
 
 namespace turf {
 namespace bench {
 
 constexpr char kFramePackMagic[9] = "TURFFP01";
+constexpr char kFramePackWithOdometryMagic[9] = "TURFFP02";
 constexpr std::uint32_t kFramePackHeader = 12;
 constexpr std::uint32_t kFramePackStateWords = 7;
+constexpr std::uint32_t kFramePackOdometryWords = 3;  // TURFFP02 only
 constexpr std::uint32_t kFramePackRecord = 4 * kFramePackStateWords + sizeof(Frame);
 
 struct PackedFrame {
@@ -56,6 +64,21 @@ inline void decode_state(const std::uint8_t* state, PackedFrame* out) {
   out->roll_q16 = v[2];
   out->legs = LegHeights{v[3], v[4], v[5]};
   out->kind = v[6] == 1 ? CameraKind::thesis : CameraKind::pinhole;
+}
+// A TURFFP02 record's odometry (the kFramePackOdometryWords after the state).
+inline Odometry decode_odometry(const std::uint8_t* words) {
+  return Odometry{static_cast<mm_q4>(get_u32(words)), static_cast<mm_q4>(get_u32(words + 4)), Angle{get_u32(words + 8)}};
+}
+// A record's words, written: the state (and with odometry, TURFFP02's three more).
+inline void encode_record_words(const PackedFrame& f, const Odometry* odometry, std::uint8_t* out) {
+  const std::int32_t v[kFramePackStateWords] = {f.tilt_q16, f.pan_q16, f.roll_q16, f.legs.h1, f.legs.h2, f.legs.h3,
+                                               f.kind == CameraKind::thesis ? 1 : 0};
+  for (std::uint32_t i = 0; i < kFramePackStateWords; ++i) put_u32(out + 4 * i, static_cast<std::uint32_t>(v[i]));
+  if (odometry == nullptr) return;
+  std::uint8_t* o = out + 4 * kFramePackStateWords;
+  put_u32(o, static_cast<std::uint32_t>(odometry->dx));
+  put_u32(o + 4, static_cast<std::uint32_t>(odometry->dy));
+  put_u32(o + 8, odometry->dtheta.bam);
 }
 
 // Reads frames by index (stdio only: no allocation beyond stdio's buffer).

@@ -4,6 +4,9 @@
 // every output and assumption.
 #include <csignal>
 #include <cstdio>
+#include <fstream>
+
+#include "../../bench/frame_pack.hpp"  // the target program's pack format (header-only)
 
 #include "cli/command.hpp"
 #include "eval/avoidance_report.hpp"
@@ -36,6 +39,7 @@ struct SimulateOptions {
   // avoid-*, soak
   double minutes = -1;  // -1: the task's default
   double window_minutes = 20;  // soak
+  std::string pack;            // soak: the frames for the target program
 };
 
 // A progress line on stderr, rewritten in place.
@@ -150,12 +154,62 @@ int avoidance_task(const SimulateOptions& o, bool lines) {
   return print_json(out);
 }
 
+// The soak's frames for the target program: a TURFFP02 pack (bench/frame_pack.hpp),
+// each record the camera state as the robot read it, the step's odometry and the frame.
+class SoakPack {
+ public:
+  bool open(const std::string& path, long frames, CameraKind kind, std::string* why) {
+    kind_ = kind;
+    out_.open(path, std::ios::binary);
+    std::uint8_t header[bench::kFramePackHeader];
+    for (int i = 0; i < 8; ++i) header[i] = static_cast<std::uint8_t>(bench::kFramePackWithOdometryMagic[i]);
+    bench::put_u32(header + 8, static_cast<std::uint32_t>(frames));
+    out_.write(reinterpret_cast<const char*>(header), sizeof header);
+    if (!out_) *why = "cannot write " + path;
+    return static_cast<bool>(out_);
+  }
+  bool add(const Frame& frame, const host::CameraState& head, const FrameInput& input, std::string* why) {
+    bench::PackedFrame f{};
+    if (!host::degrees_to_q16(head.tilt_deg, &f.tilt_q16) || !host::degrees_to_q16(head.pan_deg, &f.pan_q16) ||
+        !host::degrees_to_q16(head.roll_deg, &f.roll_q16)) {
+      *why = "a head angle out of range";
+      return false;
+    }
+    // The record must give the target program the call's own input, to the bit.
+    const HeadAngles back = f.head();
+    if (back.tilt.bam != input.head.tilt.bam || back.pan.bam != input.head.pan.bam || back.roll.bam != input.head.roll.bam) {
+      *why = "the pack's q16 degrees do not give back the call's head angles";
+      return false;
+    }
+    f.legs = input.legs;
+    f.kind = kind_;
+    std::uint8_t words[4 * (bench::kFramePackStateWords + bench::kFramePackOdometryWords)];
+    bench::encode_record_words(f, &input.odometry, words);
+    out_.write(reinterpret_cast<const char*>(words), sizeof words);
+    out_.write(reinterpret_cast<const char*>(&frame), sizeof frame);
+    if (!out_) *why = "cannot write the pack";
+    return static_cast<bool>(out_);
+  }
+
+ private:
+  std::ofstream out_;
+  CameraKind kind_ = CameraKind::pinhole;
+};
+
 // The soak (docs/reliability.md): its counts, faults and error windows.
 int soak_task(const SimulateOptions& o) {
   sim::SoakOptions so;
   so.seed = o.seed;
   so.minutes = o.minutes > 0 ? o.minutes : 120;
   so.window_minutes = o.window_minutes;
+  SoakPack pack;
+  std::string pack_error;
+  if (!o.pack.empty()) {
+    if (!pack.open(o.pack, sim::soak_frames(so.minutes), so.render.camera, &pack_error)) return fail("cannot_write", pack_error);
+    so.record = [&pack](const Frame& f, const host::CameraState& h, const FrameInput& in, std::string* why) {
+      return pack.add(f, h, in, why);
+    };
+  }
   so.progress = [&o, &so](long frame, double t) {
     if (frame % 120 == 0) progress(o, "soak: " + eval::fmt(t / 60, 0) + " of " + eval::fmt(so.minutes, 0) + " min");
   };
@@ -283,6 +337,10 @@ void add_simulate_command(CLI::App* app, int* exit_status) {
   soak->add_option("--window", o->window_minutes, "the error's windows, minutes (default 20)")
       ->type_name("M")
       ->check(CLI::Range(0.01, 6000.0));
+  soak->add_option("--pack", o->pack,
+                   "also write every frame, the camera state and the step's odometry to FILE, a TURFFP02 frame pack "
+                   "for the target program (bench/frame_pack.hpp; 21 KB a frame)")
+      ->type_name("FILE");
   soak->callback([o, exit_status] { *exit_status = soak_task(*o); });
   for (CLI::App* task : app->get_subcommands([](const CLI::App*) { return true; })) task->fallthrough();
 }

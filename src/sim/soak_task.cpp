@@ -136,7 +136,7 @@ bool run_soak(const SoakOptions& o, SoakReport* out, std::string* error) {
   Command pending = kStand;  // a decision is walked one step late (return_task.cpp)
   Digest digest;
   std::vector<double> err_mm, err_deg;
-  const long frames = std::lround(o.minutes * 60.0 / kStepSeconds);
+  const long frames = soak_frames(o.minutes);
   const long per_window = std::max(1L, std::lround(o.window_minutes * 60.0 / kStepSeconds));
   for (long k = 0; k < frames; ++k) {
     const double t = static_cast<double>(k) * kStepSeconds;
@@ -151,7 +151,7 @@ bool run_soak(const SoakOptions& o, SoakReport* out, std::string* error) {
     input.head = host::head_angles(head);
     input.legs = host::leg_heights(head);
     input.odometry = odometry_of(c);
-    if (o.record) o.record(*frame, input);
+    if (o.record && !o.record(*frame, head, input, error)) return false;
     const Status s = process_frame(*frame, input, settings, filter.get(), workspace.get(), result.get());
     check_frame(s, *result, *filter, k, out);
     out->line_readings += result->readings.line_count;

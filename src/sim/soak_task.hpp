@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "host/camera_state.hpp"
 #include "sim/render.hpp"
 #include "sim/walker.hpp"
 #include "turf/frame.hpp"
@@ -23,15 +24,21 @@
 namespace turf {
 namespace sim {
 
+using host::CameraState;
+
+// Frames a soak of `minutes` walks: one every kStepSeconds.
+inline long soak_frames(double minutes) { return static_cast<long>(minutes * 60.0 / kStepSeconds + 0.5); }
+
 struct SoakOptions {
   double minutes = 120;         // simulated time; a step (one frame) every kStepSeconds
   std::uint64_t seed = 1;
   double window_minutes = 20;   // the error's distribution by window
   GaitModel gait;
   RenderSettings render = RenderSettings::thesis_conditions();
-  // Called with every frame and its input before the call (to write them for
-  // the target program), when set.
-  std::function<void(const Frame&, const FrameInput&)> record;
+  // Called with every frame, the camera state as read and the call's input
+  // before the call (to write them for the target program), when set; false
+  // stops the run with *error.
+  std::function<bool(const Frame&, const CameraState&, const FrameInput&, std::string* error)> record;
   std::function<void(long frame, double t_s)> progress;  // after every frame, when set
 };
 

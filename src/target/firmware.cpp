@@ -9,7 +9,8 @@
 // the camera reading, then the frame's planes), read one at a time into one
 // static buffer, as a camera driver would fill it. Every N-th record is
 // processed (default 1); the walk between two processed frames is a fixed
-// step (60 mm forward, turning 5 deg alternately left and right), and the
+// step (60 mm forward, turning 5 deg alternately left and right), or in a
+// TURFFP02 pack (the soak's frames) the record's own odometry, and the
 // filter starts uniform over the field (seed 1) with the library's
 // parameters (--line-reset: another rule after wall/line readings). Written
 // on standard output:
@@ -188,7 +189,7 @@ __attribute__((noinline)) Call call_process_frame(const Frame& frame, const Fram
 // ------------------------------------------------------------------ state
 // Everything the loop touches, in static storage as on the robot.
 bench::PackedFrame g_record;
-std::uint8_t g_state[4 * bench::kFramePackStateWords];
+std::uint8_t g_state[4 * (bench::kFramePackStateWords + bench::kFramePackOdometryWords)];
 FrameSettings g_settings[2];  // [CameraKind]
 ParticleFilter g_filter;
 FrameWorkspace g_workspace;
@@ -223,13 +224,17 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
-// The frame pack's header: its record count.
-std::uint32_t read_header() {
+// The frame pack's header: its record count, and whether its records hold odometry (TURFFP02).
+std::uint32_t read_header(bool* with_odometry) {
   std::uint8_t header[bench::kFramePackHeader];
   if (!read_exactly(header, sizeof header)) fail("no frame-pack header on standard input", 1);
+  bool v1 = true, v2 = true;
   for (int i = 0; i < 8; ++i) {
-    if (header[i] != static_cast<std::uint8_t>(bench::kFramePackMagic[i])) fail("not a frame pack", 1);
+    v1 = v1 && header[i] == static_cast<std::uint8_t>(bench::kFramePackMagic[i]);
+    v2 = v2 && header[i] == static_cast<std::uint8_t>(bench::kFramePackWithOdometryMagic[i]);
   }
+  if (!v1 && !v2) fail("not a frame pack", 1);
+  *with_odometry = v2;
   return bench::get_u32(header + 8);
 }
 
@@ -239,9 +244,11 @@ struct Totals {
 };
 
 // Every stride-th record through process_frame, into the digest and the totals.
-void process_records(std::uint32_t count, const Options& o, Digest* digest, Totals* totals) {
+void process_records(std::uint32_t count, bool with_odometry, const Options& o, Digest* digest, Totals* totals) {
+  const std::size_t state_bytes =
+      4 * (bench::kFramePackStateWords + (with_odometry ? bench::kFramePackOdometryWords : 0));
   for (std::uint32_t i = 0; i < count; ++i) {
-    if (!read_exactly(g_state, sizeof g_state) || !read_exactly(&g_record.frame, sizeof(Frame))) {
+    if (!read_exactly(g_state, state_bytes) || !read_exactly(&g_record.frame, sizeof(Frame))) {
       fail("frame pack ends early", 1);
     }
     if (i % static_cast<std::uint32_t>(o.stride) != 0) continue;
@@ -249,7 +256,8 @@ void process_records(std::uint32_t count, const Options& o, Digest* digest, Tota
     FrameInput input{};
     input.head = g_record.head();
     input.legs = g_record.legs;
-    input.odometry = Odometry{0, 60 * kMmOne, angle_from_deg(totals->processed % 2 == 0 ? 5 : -5)};
+    input.odometry = with_odometry ? bench::decode_odometry(g_state + 4 * bench::kFramePackStateWords)
+                                   : Odometry{0, 60 * kMmOne, angle_from_deg(totals->processed % 2 == 0 ? 5 : -5)};
     const Call call = call_process_frame(g_record.frame, input, g_settings[g_record.kind == CameraKind::thesis ? 1 : 0],
                                          &g_filter, &g_workspace, &g_result, o.measure_stack);
     const Status s = call.status;
@@ -313,7 +321,8 @@ int main(int argc, char** argv) {
     (void)p;
     fail("malloc after start-up returned", 1);
   }
-  const std::uint32_t count = read_header();
+  bool with_odometry = false;
+  const std::uint32_t count = read_header(&with_odometry);
   if (make_frame_settings(CameraKind::pinhole, &g_settings[0]) != Status::ok ||
       make_frame_settings(CameraKind::thesis, &g_settings[1]) != Status::ok ||
       init_uniform(1, o.params, &g_filter) != Status::ok) {
@@ -321,7 +330,7 @@ int main(int argc, char** argv) {
   }
   Digest digest;
   Totals totals;
-  process_records(count, o, &digest, &totals);
+  process_records(count, with_odometry, o, &digest, &totals);
   for (const Particle& p : g_filter.particles) {
     digest.add(p.pose.x);
     digest.add(p.pose.y);
