@@ -84,7 +84,8 @@ void check_frame(Status s, const FrameResult& r, const ParticleFilter& f, long f
     sum += p.weight;
     beyond = beyond || p.pose.x < -kPoseLimit || p.pose.x > kPoseLimit || p.pose.y < -kPoseLimit || p.pose.y > kPoseLimit;
   }
-  if (sum == 0 || sum > 0xFFFFFFFFull) fault(out, frame, "weights sum to " + std::to_string(sum));
+  // Only the ratios matter, and a reset may raise the sum (localization.hpp): 0 is the broken promise.
+  if (sum == 0) fault(out, frame, "the weights sum to 0");
   if (beyond) fault(out, frame, "a particle beyond kPoseLimit");
   if ((f.rng.s[0] | f.rng.s[1] | f.rng.s[2] | f.rng.s[3]) == 0) fault(out, frame, "the generator's state is all zero");
   if (s != Status::ok) return;
@@ -137,6 +138,10 @@ bool run_soak(const SoakOptions& o, SoakReport* out, std::string* error) {
   Digest digest;
   std::vector<double> err_mm, err_deg;
   const long frames = soak_frames(o.minutes);
+  if (frames < 1) {
+    *error = "a soak of less than one frame";
+    return false;
+  }
   const long per_window = std::max(1L, std::lround(o.window_minutes * 60.0 / kStepSeconds));
   for (long k = 0; k < frames; ++k) {
     const double t = static_cast<double>(k) * kStepSeconds;

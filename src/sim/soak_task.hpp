@@ -54,7 +54,7 @@ struct SoakReport {
   long frames = 0;
   std::map<std::string, long> statuses;  // process_frame's, by name
   // Broken promises: a status outside {ok, domain_error}, a camera state the
-  // posture table gives refused, the weights' sum 0 or above 2^32, a particle
+  // posture table gives refused, the weights summing to 0, a particle
   // or the estimate beyond kPoseLimit, the generator's state all zero, a
   // negative spread. The first few are described.
   long faults = 0;
