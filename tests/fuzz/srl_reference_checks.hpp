@@ -63,11 +63,10 @@ inline double field_edge_distance(double x, double y) {
 // fell outside: bit for bit. Each draw against the reference's: within the
 // differential test's 0.3 mm and 0.001 deg, until the first draw where the
 // two decide differently whether a point is inside the field, which must be a
-// point within 0.5 mm (plus the grid's slack below) of its edge (the
-// reference's generator is then out of
-// step, so the rest is not compared). `extra_slack` gives, for the
-// reference's point, what more than 0.3 mm a draw may be off (fuzz finding
-// 17, docs/reliability.md): a line's, 0.1 mm (the core's sigma_lambda is
+// point within 0.5 mm (plus the slack below) of its edge (the reference's
+// generator is then out of step, so the rest is not compared). `extra_slack`
+// gives, for the reference's point, what more than 0.3 mm a draw may be off
+// (fuzz finding 17, docs/reliability.md): a line's, 0.1 mm (the core's sigma_lambda is
 // rounded to 1/16 mm at the table's steps and interpolated with a floor, up
 // to 3/32 mm off, times a deviate of up to 3.3, plus three roundings to
 // 1/16 mm: 0.40 mm in all); a landmark's, one step of predict's grid of
