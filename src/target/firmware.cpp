@@ -10,7 +10,8 @@
 // static buffer, as a camera driver would fill it. Every N-th record is
 // processed (default 1); the walk between two processed frames is a fixed
 // step (60 mm forward, turning 5 deg alternately left and right), or in a
-// TURFFP02 pack (the soak's frames) the record's own odometry, and the
+// TURFFP02 pack (the soak's frames) the processed record's own odometry (with
+// --stride, the skipped records' steps are not walked), and the
 // filter starts uniform over the field (seed 1) with the library's
 // parameters (--line-reset: another rule after wall/line readings). Written
 // on standard output:
