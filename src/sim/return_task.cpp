@@ -12,15 +12,6 @@ namespace sim {
 namespace {
 
 
-struct Estimate {
-  double x, y, theta, sd_x, sd_y, sd_theta;
-};
-
-Estimate estimate_of(const PoseEstimate& e) {
-  return Estimate{e.mean.x / 16.0, e.mean.y / 16.0, angle_to_deg_q16(e.mean.theta) / 65536.0,
-                  e.sd_x / 16.0,   e.sd_y / 16.0,   e.sd_theta_deg_q16 / 65536.0};
-}
-
 FieldPose pose_of(const turf::Pose& p) { return FieldPose{p.x / 16.0, p.y / 16.0, angle_to_deg_q16(p.theta) / 65536.0}; }
 
 bool uses_lines(ReturnCondition c) { return c == ReturnCondition::lines || c == ReturnCondition::both; }

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "host/camera_state.hpp"
+#include "sim/return_task.hpp"
 #include "sim/view.hpp"
 #include "target/digest.hpp"
 #include "turf/localization.hpp"
@@ -18,17 +19,9 @@ namespace sim {
 
 namespace {
 
-constexpr FieldPose kSoakStart{-950, 0, 90};
-constexpr FieldPose kStandingRobot{0, 0, 90};  // the one other robot, standing at the centre
-constexpr double kLookAheadMm = 400.0;         // the wander turns away from what is this close ahead
-constexpr double kLandmarkTiltDeg = 25.0, kLineTiltDeg = -10.0;
-
-struct Estimate {
-  double x, y, theta;  // mm, mm, deg
-};
-Estimate estimate_of(const PoseEstimate& e) {
-  return Estimate{e.mean.x / 16.0, e.mean.y / 16.0, angle_to_deg_q16(e.mean.theta) / 65536.0};
-}
+// The start, the robot standing at the centre and the head's two tilts are
+// the return task's (return_task.hpp).
+constexpr double kLookAheadMm = 400.0;  // the wander turns away from what is this close ahead
 
 // The behaviour, on the estimate: forward with a wandering turn, and a turn
 // on the spot (towards the field's centre) while a wall, or the standing
@@ -124,7 +117,7 @@ bool run_soak(const SoakOptions& o, SoakReport* out, std::string* error) {
   const auto result = std::make_unique<FrameResult>();
   const auto frame = std::make_unique<Frame>();
   FrameSettings settings{};
-  FieldPose truth = kSoakStart;
+  FieldPose truth = kReturnStart;
   const Pose start{q4_of_mm(truth.x_mm), q4_of_mm(truth.y_mm), angle_of_deg(truth.theta_deg)};
   if (make_frame_settings(o.render.camera, &settings) != Status::ok ||
       init_gaussian(static_cast<std::uint32_t>(o.seed), kDefaultFilterParams, start, 100 * kMmOne, 10 * kQ16One,
@@ -132,7 +125,7 @@ bool run_soak(const SoakOptions& o, SoakReport* out, std::string* error) {
     *error = "the filter or the settings refused their set-up";
     return false;
   }
-  Estimate e{truth.x_mm, truth.y_mm, truth.theta_deg};
+  Estimate e{truth.x_mm, truth.y_mm, truth.theta_deg, 0, 0, 0};
   double heading_bias = 0;
   Command pending = kStand;  // a decision is walked one step late (return_task.cpp)
   Digest digest;

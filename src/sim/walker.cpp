@@ -71,6 +71,11 @@ Angle angle_of_deg(double deg) {
 }
 mm_q4 q4_of_mm(double mm) { return static_cast<mm_q4>(std::floor(mm * kMmOne + 0.5)); }
 
+Estimate estimate_of(const PoseEstimate& e) {
+  return Estimate{e.mean.x / 16.0, e.mean.y / 16.0, angle_to_deg_q16(e.mean.theta) / 65536.0,
+                  e.sd_x / 16.0,   e.sd_y / 16.0,   e.sd_theta_deg_q16 / 65536.0};
+}
+
 Blocked walk_unless_blocked(const Command& c, const GaitModel& model, const Gait& gait, const FieldPose& obstacle,
                             Random* rng, FieldPose* pose) {
   const FieldPose moved = walk(*pose, c, model, gait, rng);

@@ -82,6 +82,12 @@ Blocked walk_unless_blocked(const Command& c, const GaitModel& model, const Gait
 // command as the robot believes it walked): how a robot carries what it saw.
 void carry_point(const Command& c, double* x_mm, double* y_mm);
 
+// The filter's estimate in the simulator's units (mm, deg).
+struct Estimate {
+  double x, y, theta, sd_x, sd_y, sd_theta;
+};
+Estimate estimate_of(const PoseEstimate& e);
+
 // An angle wrapped to (-180, 180] deg.
 double wrap_deg(double deg);
 // Degrees and millimetres to the core's formats, rounded to nearest (via q16

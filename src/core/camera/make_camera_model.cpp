@@ -17,9 +17,10 @@ Status slope_q36(std::int32_t fov_deg, std::int32_t pixels, CameraKind kind, std
   const Angle a = angle_from_deg_q16(pinhole ? fov_deg * (kQ16One / 2) : fov_deg * kQ16One);
   const SinCos sc = sincos_q30(a);
   q30 tan_q30 = 0;
-  // A tangent of 2 or more does not fit q30; one <= 0 (the printed variant's
-  // whole angle of 90 deg or more) would mirror the image.
-  if (sc.cos <= 0 || div64_round(std::int64_t{sc.sin} * kQ30One, sc.cos, &tan_q30) != Status::ok || tan_q30 <= 0) {
+  // A tangent of 2 or more does not fit q30; one <= 0 (cos <= 0: the printed
+  // variant's whole angle of 90 deg or more; sin > 0 below 120 deg) would
+  // mirror the image.
+  if (sc.cos <= 0 || div64_round(std::int64_t{sc.sin} * kQ30One, sc.cos, &tan_q30) != Status::ok) {
     return Status::invalid_argument;
   }
   // K_q36 = tan_q30 * 2^6 / L = tan_q30 * 2^7 / (2L).
