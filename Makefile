@@ -16,6 +16,8 @@
 #   make demo          the main job (tools/demo)
 #   make accuracy, make experiments, make plots, make pictures
 #                      the campaigns (tools/), results and figures in build/
+#   make soak, make faults
+#                      reliability (docs/reliability.md): the two-hour soak, faults in the loop
 #   make docs-check    the docs' results tables against the campaigns; make docs writes them
 #   make numerics-table  the markdown table of docs/numerics.md (errors and cycles)
 #
@@ -63,7 +65,7 @@ objs = $(patsubst %.cpp,build/$(1)/%.o,$(2))
 # Order-only prerequisite that installs what an arch needs (toolchain/setup).
 setup_for = $(if $(SETUP_$(1)),setup-$(SETUP_$(1)))
 
-.PHONY: all test check asan fuzz setup-fuzz check-core corpus size install uninstall bench cycles cycles-selftest demo experiments soak \
+.PHONY: all test check asan fuzz setup-fuzz check-core corpus size install uninstall bench cycles cycles-selftest demo experiments soak faults \
   accuracy docs docs-check numerics-table plots pictures clean \
   setup-gtest setup-cross setup-bench setup-plots setup-host
 all: $(HOST_LIBS_host) build/host/turf
@@ -398,6 +400,20 @@ soak: build/host/turf build/host/turf_firmware build/mipsel/turf_firmware build/
 	  echo "soak: the target program gives the host's bytes on mipsel and mips: $$(grep digest build/soak/target_host.txt)" && \
 	  sed -n 's/^turf_firmware: stack: /soak: mipsel stack: /p' build/soak/target_mipsel.err
 
+# Faults in the loop (docs/reliability.md): every fault class injected into
+# return (FAULT_RUNS runs a class, frames mode, condition both) and
+# avoid-lines (FAULT_MINUTES a class), against the same runs without one;
+# build/faults/results.json and table.md. Fails when a promise was broken.
+# A short version runs in make test (FaultsInTheLoop.*).
+FAULT_RUNS := 200
+FAULT_MINUTES := 30
+FAULTS_DIR := build/faults
+faults: $(FAULTS_DIR)/done
+$(FAULTS_DIR)/done: build/host/turf
+	@build/host/turf simulate faults --runs $(FAULT_RUNS) --minutes $(FAULT_MINUTES) --jobs $(JOBS) -o $(FAULTS_DIR) \
+	  > /dev/null && touch $@
+	@jq -c .goals $(FAULTS_DIR)/results.json
+
 # The thesis's task experiments in closed loop (turf simulate: return,
 # avoid-lines, avoid-robots) in both observation modes, 10 and 500 runs, and
 # the figures and tables of docs/experiments.md (tools/experiments; about
@@ -412,7 +428,7 @@ experiments: $(EXPERIMENTS_DIR)/done
 # the numerics table, the error analysis), and writing them.
 build/numerics-cycles.tsv: build/mipsel/cycle_harness build/host/cyclecount
 	@$(call numerics_cycles,--format tsv) > $@.tmp && mv $@.tmp $@
-DOCS_RESULTS := $(ACCURACY_DIR)/done $(EXPERIMENTS_DIR)/done build/numerics-cycles.tsv build/host/turf
+DOCS_RESULTS := $(ACCURACY_DIR)/done $(EXPERIMENTS_DIR)/done $(FAULTS_DIR)/done build/numerics-cycles.tsv build/host/turf
 docs-check: $(DOCS_RESULTS)
 	@tools/docs-tables check
 docs: $(DOCS_RESULTS) plots pictures

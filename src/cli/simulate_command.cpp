@@ -1,4 +1,4 @@
-// turf simulate return|avoid-lines|avoid-robots|soak [options]: the thesis's
+// turf simulate return|avoid-lines|avoid-robots|soak|faults [options]: the thesis's
 // task experiments in closed loop (sec. 5.4, 6.2, 6.3) through the whole of
 // turf, and the soak; docs/experiments.md and docs/reliability.md describe
 // every output and assumption.
@@ -9,6 +9,7 @@
 #include "../../bench/frame_pack.hpp"  // the target program's pack format (header-only)
 
 #include "cli/command.hpp"
+#include "cli/simulate_options.hpp"
 #include "eval/avoidance_report.hpp"
 #include "eval/field_picture.hpp"
 #include "eval/parallel.hpp"
@@ -20,35 +21,14 @@
 namespace turf {
 namespace cli {
 
-namespace {
-
-struct SimulateOptions {
-  sim::ObserveMode observe = sim::ObserveMode::model;
-  std::uint64_t seed = 1;
-  bool quiet = false;
-  std::string out_dir;
-  // return
-  sim::ReturnCondition condition = sim::ReturnCondition::lines;
-  int runs = 10;
-  int jobs = eval::available_cores();
-  double line_gate_mm = 0;
-  bool kinds_known = true, printed_stop_rule = false;
-  ResetRule line_reset = kDefaultFilterParams.line_reset;
-  // The filter's landmark noise model (FilterParams); negative: the library's default.
-  double landmark_bearing_sd_deg = -1, landmark_distance_sd = -1;
-  // avoid-*, soak
-  double minutes = -1;  // -1: the task's default
-  double window_minutes = 20;  // soak
-  std::string pack;            // soak: the frames for the target program
-};
-
-// A progress line on stderr, rewritten in place.
 void progress(const SimulateOptions& o, const std::string& text) {
   if (!o.quiet) std::fprintf(stderr, "\r%-78s", text.c_str());
 }
 void progress_done(const SimulateOptions& o) {
   if (!o.quiet) std::fprintf(stderr, "\n");
 }
+
+namespace {
 
 // Runs gnuplot on a script; false (with a message) when it is missing or fails.
 bool gnuplot(const std::string& script, std::string* why) {
@@ -85,7 +65,17 @@ bool write_return_files(const SimulateOptions& o, const eval::ReturnExperiment& 
   return true;
 }
 
-int return_task(const SimulateOptions& o) {
+// Bad usage (exit 2) when the fault asked for needs frames mode and the model is asked for.
+bool fault_needs_frames(const SimulateOptions& o, const CLI::App& app, int* status) {
+  if (o.observe == sim::ObserveMode::frames || !sim::fault_needs_frames(o.fault)) return false;
+  *status = fail(Status::invalid_argument,
+                 std::string("--fault ") + sim::fault_name(o.fault) + " needs --observe frames; " + usage_line(app), true);
+  return true;
+}
+
+int return_task(const SimulateOptions& o, const CLI::App& app) {
+  int refused = 0;
+  if (fault_needs_frames(o, app, &refused)) return refused;
   eval::ReturnExperiment e;
   e.options.condition = o.condition;
   e.options.observe = o.observe;
@@ -101,6 +91,7 @@ int return_task(const SimulateOptions& o) {
     e.options.filter.landmark_distance_sd = static_cast<uq16>(o.landmark_distance_sd * 65536 + 0.5);
   }
   if (o.printed_stop_rule) e.options.stop_max_sd_mm = 0;
+  e.options.fault = o.fault;
   e.runs = o.runs;
   e.jobs = o.jobs;
   e.trace_first = !o.out_dir.empty();
@@ -114,10 +105,16 @@ int return_task(const SimulateOptions& o) {
   const Json out = eval::return_json(e, runs, s);
   std::string why;
   if (!o.out_dir.empty() && !write_return_files(o, e, runs, s, out, &why)) return fail("cannot_write", why);
-  return print_json(out);
+  const int printed = print_json(out);
+  for (const sim::ReturnRun& r : runs) {
+    if (r.broken > 0) return 1;  // a core call or the filter broke a promise (the run's "broken")
+  }
+  return printed;
 }
 
-int avoidance_task(const SimulateOptions& o, bool lines) {
+int avoidance_task(const SimulateOptions& o, bool lines, const CLI::App& app) {
+  int refused = 0;
+  if (lines && fault_needs_frames(o, app, &refused)) return refused;
   sim::AvoidOptions ao;
   ao.observe = o.observe;
   ao.seed = o.seed;
@@ -129,8 +126,10 @@ int avoidance_task(const SimulateOptions& o, bool lines) {
                       eval::fmt(ao.minutes, 0) + " min");
     }
   };
+  ao.fault = lines ? o.fault : sim::FaultClass::none;
   Json out = eval::avoidance_json(task, ao);
   std::string why, table;
+  long broken = 0;
   if (lines) {
     sim::LineAvoidance r;
     const bool ran = sim::run_avoid_lines(ao, &r, &why);
@@ -138,6 +137,7 @@ int avoidance_task(const SimulateOptions& o, bool lines) {
     if (!ran) return fail("run_failed", why);
     eval::add_line_avoidance(r, &out);
     table = eval::line_avoidance_table(r);
+    broken = r.broken;
   } else {
     sim::RobotAvoidance r;
     const bool ran = sim::run_avoid_robots(ao, &r, &why);
@@ -151,7 +151,8 @@ int avoidance_task(const SimulateOptions& o, bool lines) {
        !host::write_file(o.out_dir + "/table.md", table, &why))) {
     return fail("cannot_write", why);
   }
-  return print_json(out);
+  const int printed = print_json(out);
+  return broken > 0 ? 1 : printed;  // a core call broke a promise
 }
 
 // The soak's frames for the target program: a TURFFP02 pack (bench/frame_pack.hpp),
@@ -252,6 +253,12 @@ int soak_task(const SimulateOptions& o) {
   return r.faults > 0 || !r.stable ? 1 : printed;  // a broken promise or a drifting error fails the run
 }
 
+void add_fault_option(CLI::App* app, SimulateOptions* o) {
+  add_choice(app, "--fault", &o->fault, sim::kFaultClassNames,
+             "a fault injected into the loop (docs/reliability.md, \"Faults in the loop\"; default none); the "
+             "frame and joint faults need --observe frames");
+}
+
 void add_return_options(CLI::App* app, SimulateOptions* o) {
   add_choice(app, "--condition", &o->condition, sim::kReturnConditionNames,
              "what the filter is given: odometry alone, landmarks, walls/lines or both (default lines)");
@@ -278,6 +285,7 @@ void add_return_options(CLI::App* app, SimulateOptions* o) {
          "alone)")
       ->type_name("guarded|printed")
       ->check(CLI::IsMember({"guarded", "printed"}));
+  add_fault_option(app, o);
   app->add_option("--landmark-bearing-sd", o->landmark_bearing_sd_deg,
                   "the filter's landmark bearing sd in degrees (default: the library's, 2)")
       ->type_name("DEG")
@@ -314,7 +322,7 @@ void add_simulate_command(CLI::App* app, int* exit_status) {
       "walk back from (-950, 0, 90) to one's own penalty line x = 950, avoiding the robot standing at (0, 0, 90) "
       "(sec. 5.4.2, 6.3: Fig. 5.20, Table 6.3)"));
   add_return_options(ret, o.get());
-  ret->callback([o, exit_status] { *exit_status = return_task(*o); });
+  ret->callback([o, exit_status, ret] { *exit_status = return_task(*o, *ret); });
   for (const bool lines : {true, false}) {
     CLI::App* avoid = app->add_subcommand(
         lines ? "avoid-lines" : "avoid-robots",
@@ -325,7 +333,8 @@ void add_simulate_command(CLI::App* app, int* exit_status) {
     avoid->add_option("--minutes", o->minutes, "simulated minutes (default 30 for lines, 20 for robots)")
         ->type_name("M")
         ->check(CLI::Range(0.001, 600.0));
-    avoid->callback([o, exit_status, lines] { *exit_status = avoidance_task(*o, lines); });
+    if (lines) add_fault_option(avoid, o.get());
+    avoid->callback([o, exit_status, lines, avoid] { *exit_status = avoidance_task(*o, lines, *avoid); });
   }
   CLI::App* soak = app->add_subcommand(
       "soak", wrap("wander the field for hours in frames mode, one process_frame call a step, every call checked "
@@ -342,6 +351,7 @@ void add_simulate_command(CLI::App* app, int* exit_status) {
                    "for the target program (bench/frame_pack.hpp; 21 KB a frame)")
       ->type_name("FILE");
   soak->callback([o, exit_status] { *exit_status = soak_task(*o); });
+  add_faults_subcommand(app, o, exit_status);
   for (CLI::App* task : app->get_subcommands([](const CLI::App*) { return true; })) task->fallthrough();
 }
 

@@ -7,7 +7,9 @@ namespace turf {
 namespace eval {
 
 Json avoidance_json(const char* task, const sim::AvoidOptions& o) {
-  return Json{{"task", task}, {"observe", sim::observe_name(o.observe)}, {"seed", o.seed}, {"minutes", num(o.minutes)}};
+  Json j{{"task", task}, {"observe", sim::observe_name(o.observe)}, {"seed", o.seed}, {"minutes", num(o.minutes)}};
+  if (o.fault != sim::FaultClass::none) j["fault"] = sim::fault_name(o.fault);
+  return j;
 }
 
 void add_line_avoidance(const sim::LineAvoidance& r, Json* out) {
@@ -21,6 +23,12 @@ void add_line_avoidance(const sim::LineAvoidance& r, Json* out) {
   o["stops"] = r.stops;
   o["early_stops"] = r.early_stops;
   o["steps"] = r.steps;
+  if (r.fault_windows > 0) {
+    o["fault_windows"] = r.fault_windows;
+    o["fault_encounters"] = r.fault_encounters;
+    o["fault_avoided"] = r.fault_avoided;
+  }
+  if (r.broken > 0) o["broken"] = Json{{"count", r.broken}, {"first", r.first_broken}};
 }
 
 std::string line_avoidance_table(const sim::LineAvoidance& r) {

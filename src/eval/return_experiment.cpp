@@ -16,8 +16,8 @@ std::string label(const ReturnExperiment& e) {
          sim::observe_name(e.options.observe) + ")";
 }
 
-Json run_json(const sim::ReturnRun& r) {
-  return Json{{"run", r.run},
+Json run_json(const sim::ReturnRun& r, bool fault) {
+  Json j{{"run", r.run},
               {"final_x_mm", num(r.final_x_mm)},
               {"final_y_mm", num(r.final_y_mm)},
               {"e_x_mm", num(r.e_x_mm)},
@@ -28,6 +28,13 @@ Json run_json(const sim::ReturnRun& r) {
               {"collisions", r.collisions},
               {"wall_contacts", r.wall_contacts},
               {"steps", r.steps}};
+  if (fault) {
+    j["fault_steps"] = Json::array({r.fault_first_step, r.fault_end_step});
+    j["fault_ended"] = r.fault_ended;
+    j["recovery_steps"] = r.recovery_steps >= 0 ? Json(r.recovery_steps) : Json();
+  }
+  if (r.broken > 0) j["broken"] = Json{{"count", r.broken}, {"first", r.first_broken}};
+  return j;
 }
 
 }  // namespace
@@ -74,10 +81,11 @@ bool run_return_experiment(const ReturnExperiment& e, std::vector<sim::ReturnRun
 
 Json return_json(const ReturnExperiment& e, const std::vector<sim::ReturnRun>& runs, const ReturnSummary& s) {
   Json list = Json::array();
-  for (const sim::ReturnRun& r : runs) list.push_back(run_json(r));
+  const bool fault = e.options.fault != sim::FaultClass::none;
+  for (const sim::ReturnRun& r : runs) list.push_back(run_json(r, fault));
   const int n = static_cast<int>(runs.size());
   const sim::ReturnOptions& o = e.options;
-  return Json{{"task", "return"},
+  Json out{{"task", "return"},
               {"condition", sim::condition_name(o.condition)},
               {"observe", sim::observe_name(o.observe)},
               {"landmarks", o.observe == sim::ObserveMode::frames ? "from the frame" : "modelled"},
@@ -101,6 +109,8 @@ Json return_json(const ReturnExperiment& e, const std::vector<sim::ReturnRun>& r
                 {"mean_t_g_s", num(s.t_g.mean())},
                 {"confusions", s.confusions},
                 {"runs_with_collisions", s.collisions}}}};
+  if (fault) out["fault"] = sim::fault_name(o.fault);
+  return out;
 }
 
 std::string return_table(const ReturnExperiment& e, const std::vector<sim::ReturnRun>& runs, const ReturnSummary& s) {

@@ -133,13 +133,13 @@ bool front_meets_wall(const FieldPose& p) {
 
 // The true motion of an agent's pending command, blocked by a wall or by
 // another robot's footprint (then it stays: the legs push in vain); then the
-// memory carried by the command.
+// memory carried by the command as the odometry says it was walked (`said`).
 enum class Moved { freely, wall, robot };
-Moved move_agent(Agent* a, const GaitModel& model, const FieldPose* other) {
+Moved move_agent(Agent* a, const GaitModel& model, const FieldPose* other, const Command& said) {
   const FieldPose moved = walk(a->truth, a->pending, model, a->gait, &a->rng);
-  carry_line(a->pending, a);
+  carry_line(said, a);
   if (a->remembers_robot) {
-    carry_point(a->pending, &a->robot_x, &a->robot_y);
+    carry_point(said, &a->robot_x, &a->robot_y);
     a->robot_age += kStepSeconds;
     a->remembers_robot = a->robot_age <= kRobotMemorySeconds;
   }
@@ -172,6 +172,7 @@ double footprint_gap(const FieldPose& a, const FieldPose& b) {
 struct Encounter {
   bool active = false, failed = false;
   double side = 0;  // the sign of the signed distance when it began
+  bool in_fault = false;  // it began in a fault's window or within kFaultSteps after it
 };
 
 // Feet beyond feature j's far edge, seen from `side`.
@@ -183,6 +184,39 @@ int feet_out(const FieldPose& p, int j, double side) {
     n += side * signed_distance_mm(j, x, y) < -kLineHalfWidth;
   }
   return n;
+}
+
+// An encounter over: avoided, or failed.
+void close_encounter(const Encounter& e, bool wall, LineAvoidance* out) {
+  (wall ? out->wall_avoided : out->line_avoided) += !e.failed;
+  (wall ? out->wall_hits : out->feet_out) += e.failed;
+  out->fault_avoided += e.in_fault && !e.failed;
+}
+
+// One step of the wall/line encounters (Table 6.1), from the truth: one
+// begins when the origin is within kEncounterMm of a feature while heading
+// for it (its foot of perpendicular within 60 deg of straight ahead); it
+// fails when the footprint meets a wall or two feet get beyond a line.
+void track_line_encounters(const FieldPose& p, bool hit_wall, bool in_fault, Encounter (&enc)[kFieldLineCount],
+                           LineAvoidance* out) {
+  for (int j = 0; j < kFieldLineCount; ++j) {
+    const bool wall = kFieldLines[j].kind == FeatureKind::wall;
+    const double d = distance_to_feature_mm(j, p.x_mm, p.y_mm);
+    Encounter& e = enc[j];
+    double lambda = 0, zeta = 0;
+    line_from_pose(p, j, &lambda, &zeta);
+    if (!e.active && d < kEncounterMm && std::fabs(zeta) < 60) {
+      e = Encounter{true, false, signed_distance_mm(j, p.x_mm, p.y_mm) >= 0 ? 1.0 : -1.0, in_fault};
+      ++(wall ? out->wall_encounters : out->line_encounters);
+      out->fault_encounters += in_fault;
+    }
+    if (!e.active) continue;
+    e.failed = e.failed || (wall ? hit_wall && d < kEncounterEndMm : feet_out(p, j, e.side) >= 2);
+    if (d > kEncounterEndMm) {
+      e.active = false;
+      close_encounter(e, wall, out);
+    }
+  }
 }
 
 // The robot seen now replaces the memory (within a step, the nearest seen).
@@ -253,28 +287,39 @@ void track_robot_encounter(const Agent (&agents)[2], bool touched, RobotEncounte
 
 bool run_avoid_lines(const AvoidOptions& o, LineAvoidance* out, std::string* error) {
   *out = LineAvoidance{};
+  if (o.observe == ObserveMode::model && fault_needs_frames(o.fault)) {
+    *error = std::string("the fault ") + fault_name(o.fault) + " needs frames mode";
+    return false;
+  }
   Random start_rng{o.seed * 0x9E3779B97F4A7C15ull + 11}, sense{o.seed * 0x9E3779B97F4A7C15ull + 12};
+  Random fault_rng{o.seed * 0x9E3779B97F4A7C15ull + 13};
   Agent a = make_agent(random_start(&start_rng), o.gait, start_rng.next());
   Observer observer(o.observe, o.render);
   Encounter enc[kFieldLineCount];
-  const auto close = [out](const Encounter& e, bool wall) {
-    (wall ? out->wall_avoided : out->line_avoided) += !e.failed;
-    (wall ? out->wall_hits : out->feet_out) += e.failed;
-  };
+  const FieldPose no_robot{1e6, 1e6, 0};  // a kidnap avoids no robot here
+  Fault fault;
   const int steps = static_cast<int>(o.minutes * 60 / kStepSeconds);
   for (int k = 0; k < steps; ++k) {
     const double t = k * kStepSeconds;
+    if (o.fault != FaultClass::none && k % kFaultPeriodSteps == kFaultPhaseSteps) {
+      fault = draw_fault(o.fault, k, no_robot, &fault_rng);
+      ++out->fault_windows;
+    }
     CameraState head;
     head.tilt_deg = kLineAvoidTiltDeg;
     head.pan_deg = kAvoidancePans[head_phase(t) % 4];
     head.legs_mm = posture_legs_mm(a.pending, k);
-    const bool hit_wall = move_agent(&a, o.gait, nullptr) == Moved::wall;
+    if (kidnapped_at(fault, k)) a.truth = fault.kidnap_to;
+    const bool hit_wall = move_agent(&a, o.gait, nullptr, odometry_said(fault, k, a.pending)) == Moved::wall;
     Looking looking;
     looking.lines = true;
     Percept seen;
-    if (!observer.look(a.truth, head, {}, looking, &sense, &seen)) {
+    if (!look_through(fault, k, &observer, a.truth, head, {}, looking, &sense, &seen)) {
       *error = "impossible camera state";
       return false;
+    }
+    for (const std::string& b : seen.broken) {
+      if (out->broken++ < 10) out->first_broken.push_back("step " + std::to_string(k) + ": " + b);
     }
     bool stopped = false;
     a.pending = line_decision(seen, kAvoidLineMm, &a, &stopped);
@@ -286,31 +331,13 @@ bool run_avoid_lines(const AvoidOptions& o, LineAvoidance* out, std::string* err
       }
       if (nearest > kAvoidLineMm + kStepLengthMm) ++out->early_stops;
     }
-
-    // Encounters: the origin within kEncounterMm of a feature while heading
-    // for it (its foot of perpendicular within 60 deg of straight ahead).
-    for (int j = 0; j < kFieldLineCount; ++j) {
-      const bool wall = kFieldLines[j].kind == FeatureKind::wall;
-      const double d = distance_to_feature_mm(j, a.truth.x_mm, a.truth.y_mm);
-      Encounter& e = enc[j];
-      double lambda = 0, zeta = 0;
-      line_from_pose(a.truth, j, &lambda, &zeta);
-      if (!e.active && d < kEncounterMm && std::fabs(zeta) < 60) {
-        e = Encounter{true, false, signed_distance_mm(j, a.truth.x_mm, a.truth.y_mm) >= 0 ? 1.0 : -1.0};
-        ++(wall ? out->wall_encounters : out->line_encounters);
-      }
-      if (!e.active) continue;
-      e.failed = e.failed || (wall ? hit_wall && d < kEncounterEndMm : feet_out(a.truth, j, e.side) >= 2);
-      if (d > kEncounterEndMm) {
-        e.active = false;
-        close(e, wall);
-      }
-    }
+    const bool in_fault = fault.first_step >= 0 && k >= fault.first_step && k < fault.end_step + kFaultSteps;
+    track_line_encounters(a.truth, hit_wall, in_fault, enc, out);
     out->steps = k + 1;
     if (o.progress && k % 2 == 1) o.progress(t + kStepSeconds);
   }
   for (int j = 0; j < kFieldLineCount; ++j) {
-    if (enc[j].active) close(enc[j], kFieldLines[j].kind == FeatureKind::wall);
+    if (enc[j].active) close_encounter(enc[j], kFieldLines[j].kind == FeatureKind::wall, out);
   }
   return true;
 }
@@ -334,7 +361,7 @@ bool run_avoid_robots(const AvoidOptions& o, RobotAvoidance* out, std::string* e
     for (int i = 0; i < 2; ++i) {
       Agent& a = agents[i];
       const Agent& other = agents[1 - i];
-      touched = move_agent(&a, o.gait, &other.truth) == Moved::robot || touched;
+      touched = move_agent(&a, o.gait, &other.truth, a.pending) == Moved::robot || touched;
       const int phase = head_hold[i] >= 0 ? head_hold[i] : head_phase(t);
       CameraState head;
       head.tilt_deg = kRobotTiltDeg;

@@ -11,7 +11,9 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "sim/faults.hpp"
 #include "sim/observe.hpp"
 #include "sim/return_task.hpp"
 #include "sim/walker.hpp"
@@ -45,8 +47,12 @@ struct AvoidOptions {
   double minutes = 30;
   GaitModel gait;
   RenderSettings render = RenderSettings::thesis_conditions();
+  // avoid-lines: a fault (sim/faults.hpp) injected every kFaultPeriodSteps
+  // steps, kFaultPhaseSteps into each period (a kidnap: every period too).
+  FaultClass fault = FaultClass::none;
   std::function<void(double t_s)> progress;  // called every simulated second, when set
 };
+constexpr int kFaultPeriodSteps = 60, kFaultPhaseSteps = 20;  // 30 s, 10 s
 
 struct LineAvoidance {
   int steps = 0;
@@ -56,7 +62,12 @@ struct LineAvoidance {
   int wall_hits = 0;        // encounters in which the footprint met the wall
   int stops = 0;            // stops commanded (a wall/line seen within 200 mm)
   int early_stops = 0;      // stops with the true distance above 200 mm + one step
-  int frames_unusable = 0;  // steps whose camera state was impossible
+  // Faults: the windows injected; the encounters begun in one (or within
+  // kFaultSteps steps after it) and of them the avoided.
+  int fault_windows = 0, fault_encounters = 0, fault_avoided = 0;
+  // Core calls whose status broke their contract (Percept::broken); the first few described.
+  long broken = 0;
+  std::vector<std::string> first_broken;
 };
 
 struct RobotAvoidance {

@@ -128,7 +128,7 @@ Observer::~Observer() = default;
 const Frame* Observer::last_frame() const { return core_->have_frame ? &core_->frame : nullptr; }
 
 bool Observer::look(const FieldPose& truth, const CameraState& reading, const std::vector<OtherRobot>& others,
-                    const Looking& looking, Random* rng, Percept* out) {
+                    const Looking& looking, Random* rng, Percept* out, const FrameFault& fault) {
   *out = Percept{};
   View check{};
   if (!make_view(reading, CameraKind::pinhole, &check)) return false;
@@ -141,23 +141,31 @@ bool Observer::look(const FieldPose& truth, const CameraState& reading, const st
   if (looking.lines || looking.robots || looking.landmarks) {
     RenderRequest request;
     request.pose = truth;
-    request.reading = reading;
+    request.reading = fault.actual != nullptr ? *fault.actual : reading;
     request.scene.robots = others;
     request.settings = settings_;
     request.seed = rng->next();
     Truth t;
     std::string error;
     if (!render(request, &core_->frame, &t, &error)) return false;
+    if (fault.corrupt) fault.corrupt(&core_->frame);
     core_->have_frame = true;
+    // Every call's arguments are valid: any status but ok breaks its contract.
+    const auto expect_ok = [out](Status s, const char* call) {
+      if (s != Status::ok) out->broken.push_back(std::string(call) + ": " + status_name(s));
+    };
     // The robot knows only its reading: the core's camera from it.
     CameraTransform transform{};
     if (camera_transform(kErs1100, head_angles(reading), leg_heights(reading), &transform) != Status::ok) return false;
     if (looking.lines) {
       LineResult r{};
-      extract_lines(core_->frame, transform, core_->model, kDefaultLineParams, &core_->lines, &r);
+      expect_ok(extract_lines(core_->frame, transform, core_->model, kDefaultLineParams, &core_->lines, &r),
+                "extract_lines");
       for (int k = 0; k < r.count; ++k) {
         LineReading line{};
-        if (segment_reading(r, k, &line) != Status::ok) continue;  // as process_frame reads it
+        const Status read = segment_reading(r, k, &line);  // as process_frame reads it
+        if (read != Status::no_segment) expect_ok(read, "segment_reading");
+        if (read != Status::ok) continue;
         const LineObservation& o = r.observations[k];
         const double ends[4] = {o.end[0].x / 16.0, o.end[0].y / 16.0, o.end[1].x / 16.0, o.end[1].y / 16.0};
         SeenLine s = seen_line(line.kind, line.lambda / 16.0, angle_to_deg_q16(line.zeta) / 65536.0, -1, ends);
@@ -174,14 +182,16 @@ bool Observer::look(const FieldPose& truth, const CameraState& reading, const st
     }
     if (looking.robots) {
       RobotResult r{};
-      extract_robots(core_->frame, transform, core_->model, kDefaultFootRule, &core_->robots, &r);
+      expect_ok(extract_robots(core_->frame, transform, core_->model, kDefaultFootRule, &core_->robots, &r),
+                "extract_robots");
       for (int k = 0; k < r.count; ++k) {
         const RobotObservation& o = r.observations[k];
         if (o.status == Status::ok) out->robots.push_back(SeenRobot{o.position.x / 16.0, o.position.y / 16.0});
       }
     }
     if (looking.landmarks) {
-      extract_landmarks(core_->frame, transform, core_->model, &core_->colours, &core_->landmarks);
+      expect_ok(extract_landmarks(core_->frame, transform, core_->model, &core_->colours, &core_->landmarks),
+                "extract_landmarks");
       const LandmarkSightings& l = core_->landmarks.sightings;
       for (int k = 0; k < l.count && static_cast<int>(out->landmarks.size()) < kMaxReadings; ++k) {
         if (l.sightings[k].status == Status::ok) out->landmarks.push_back(l.sightings[k].reading);

@@ -8,7 +8,9 @@
 #define TURF_SIM_OBSERVE_HPP
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sim/random.hpp"
@@ -46,6 +48,17 @@ struct Percept {
   std::vector<SeenLine> lines;
   std::vector<SeenRobot> robots;
   std::vector<LandmarkReading> landmarks;
+  // frames: the core's calls that returned a status their contract does not
+  // allow for the arguments given (the library's promise: none, ever).
+  std::vector<std::string> broken;
+};
+
+// A fault between the world and the core (sim/faults.hpp), frames mode: the
+// frame is rendered where the joints are, the core is given the reading;
+// the rendered frame is corrupted before the core sees it.
+struct FrameFault {
+  const CameraState* actual = nullptr;  // the joints as they are (nullptr: as read)
+  std::function<void(Frame*)> corrupt;  // applied to the rendered frame, when set
 };
 
 // What a behaviour looks for in this step.
@@ -75,9 +88,9 @@ class Observer {
   // One step's perception from the true pose and the camera state as read
   // (the frame is rendered with the encoders' and legs' errors on top).
   // `others` are the other robots on the field; `rng` draws every noise and
-  // every frame's seed. False when the camera state is impossible.
+  // every frame's seed. False when the camera state (read, or actual) is impossible.
   bool look(const FieldPose& truth, const CameraState& reading, const std::vector<OtherRobot>& others,
-            const Looking& looking, Random* rng, Percept* out);
+            const Looking& looking, Random* rng, Percept* out, const FrameFault& fault = FrameFault{});
 
   ObserveMode mode() const { return mode_; }
   // The last frame rendered (frames mode), or nullptr.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "sim/filter_checks.hpp"
 #include "sim/view.hpp"
 
 namespace turf {
@@ -138,74 +139,132 @@ std::uint64_t run_seed(std::uint64_t seed, int run, std::uint64_t purpose) {
   return r.next();
 }
 
-bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* error) {
-  *out = ReturnRun{};
-  out->run = run;
-  Random gait_rng{run_seed(o.seed, run, 1)}, sense_rng{run_seed(o.seed, run, 2)}, start_rng{run_seed(o.seed, run, 3)};
-  const Gait gait = draw_gait(o.gait, &gait_rng);
-  const auto filter = std::make_unique<ParticleFilter>();
-  const auto workspace = std::make_unique<FilterWorkspace>();
-  if (!init_filter(o, &start_rng, filter.get())) {
-    *error = "the filter refused its parameters";
-    return false;
-  }
-  PoseEstimate pe{};
-  estimate_pose(*filter, &pe);
-  Estimate e = estimate_of(pe);
+namespace {
 
+// One run's state from step to step.
+struct ReturnLoop {
+  const ReturnOptions& o;
+  ReturnRun* out;
+  Random gait_rng, sense_rng, start_rng, fault_rng;
+  Gait gait{};
+  std::unique_ptr<ParticleFilter> filter = std::make_unique<ParticleFilter>();
+  std::unique_ptr<FilterWorkspace> workspace = std::make_unique<FilterWorkspace>();
+  Observer observer;
+  Estimate e{};
   // The truth starts where the samples are centred (sec. 6.3: the samples spread around it).
   FieldPose truth = kReturnStart;
-  const std::vector<OtherRobot> others{OtherRobot{kStandingRobot, Team::blue}};
-  Observer observer(o.observe, o.render);
   bool measuring = false;
   RobotMemory robot;
   double stood = 0;
-  const int max_steps = static_cast<int>(o.max_seconds / kStepSeconds);
   // A decision is walked one step late: the walk and the behaviour run
   // asynchronously, so a stop command still lets one step go (sec. 6.2.1;
   // the reason the stop rule reads 870 for a line at 950).
   Command pending = kStand;
   bool over = false;
-  for (int k = 0; k < max_steps && !over; ++k) {
-    const double t = k * kStepSeconds;
-    // Measurements start once the mean x reaches 0 (sec. 6.3: past the robot).
-    measuring = measuring || e.x >= 0;
-    const Command decision = return_decision(o, e, robot, t, &stood, &over, out);
-    const Command c = pending;
-    pending = decision;
-    walk_blocked(c, o.gait, gait, &gait_rng, &truth, out);
-    if (robot.seen) {
-      carry_point(c, &robot.x, &robot.y);
-      robot.age += kStepSeconds;
-    }
-    CameraState head;
-    Looking looking;
-    plan_look(o, measuring, e, c, k, t, &head, &looking);
-    Percept seen;
-    if (!observer.look(truth, head, others, looking, &sense_rng, &seen)) {
-      *error = "impossible camera state";
-      return false;
-    }
-    remember_robots(seen, &robot);
-    std::vector<SeenLine> used;
-    const StepReadings readings = readings_of(seen, &used);
-    StepResult result{};
-    const Status s = srl_step(odometry_of(c), readings, filter.get(), workspace.get(), &result);
-    if (s != Status::ok && s != Status::domain_error) {
-      *error = std::string("srl_step: ") + status_name(s);
-      return false;
-    }
-    if (s == Status::ok) e = estimate_of(result.estimate);
-    out->resets += result.replaced;
-    out->steps = k + 1;
-    const double off = std::hypot(e.x - truth.x_mm, e.y - truth.y_mm);
-    if (off > kConfusionErrorMm && std::hypot(e.sd_x, e.sd_y) < kConfusionSpreadMm) out->confused = true;
-    if (o.progress) o.progress(k + 1, t + kStepSeconds);
-    if (o.trace) out->trace.push_back(trace_step(t, truth, e, c, head, used, seen, result, *filter));
+  // The fault begins this many steps after the first measuring step.
+  int fault_delay = 0;
+  Fault fault;
+
+  ReturnLoop(const ReturnOptions& options, int run, ReturnRun* result)
+      : o(options), out(result), gait_rng{run_seed(o.seed, run, 1)}, sense_rng{run_seed(o.seed, run, 2)},
+        start_rng{run_seed(o.seed, run, 3)}, fault_rng{run_seed(o.seed, run, 4)}, observer(o.observe, o.render) {
+    gait = draw_gait(o.gait, &gait_rng);
+    fault_delay = static_cast<int>(fault_rng.integer(0, kFaultDelayMaxSteps));
   }
-  out->final_x_mm = truth.x_mm;
-  out->final_y_mm = truth.y_mm;
-  out->e_x_mm = truth.x_mm - kGoalX;
+
+  void broke(int k, const std::string& what) {
+    ++out->broken;
+    if (out->first_broken.size() < 10) out->first_broken.push_back("step " + std::to_string(k) + ": " + what);
+  }
+  bool step(int k, std::string* error);
+  void track_recovery(int k);
+};
+
+bool ReturnLoop::step(int k, std::string* error) {
+  const double t = k * kStepSeconds;
+  // Measurements start once the mean x reaches 0 (sec. 6.3: past the robot).
+  if (!measuring && e.x >= 0) {
+    measuring = true;
+    fault = draw_fault(o.fault, k + fault_delay, kStandingRobot, &fault_rng);
+    out->fault_first_step = fault.first_step;
+    out->fault_end_step = fault.end_step;
+  }
+  const Command decision = return_decision(o, e, robot, t, &stood, &over, out);
+  const Command c = pending;
+  pending = decision;
+  if (kidnapped_at(fault, k)) truth = fault.kidnap_to;
+  walk_blocked(c, o.gait, gait, &gait_rng, &truth, out);
+  // What the robot believes it walked: its odometry (a fault may make it lie).
+  const Command said = odometry_said(fault, k, c);
+  if (robot.seen) {
+    carry_point(said, &robot.x, &robot.y);
+    robot.age += kStepSeconds;
+  }
+  CameraState head;
+  Looking looking;
+  plan_look(o, measuring, e, c, k, t, &head, &looking);
+  Percept seen;
+  const std::vector<OtherRobot> others{OtherRobot{kStandingRobot, Team::blue}};
+  if (!look_through(fault, k, &observer, truth, head, others, looking, &sense_rng, &seen)) {
+    *error = "impossible camera state";
+    return false;
+  }
+  for (const std::string& b : seen.broken) broke(k, b);
+  remember_robots(seen, &robot);
+  std::vector<SeenLine> used;
+  const StepReadings readings = readings_of(seen, &used);
+  StepResult result{};
+  const Status s = srl_step(odometry_of(said), readings, filter.get(), workspace.get(), &result);
+  if (s != Status::ok && s != Status::domain_error) broke(k, std::string("srl_step: ") + status_name(s));
+  std::vector<std::string> broken;
+  check_filter_state(*filter, &broken);
+  if (s == Status::ok) check_estimate(result.estimate, &broken);
+  for (const std::string& b : broken) broke(k, b);
+  if (s == Status::ok) e = estimate_of(result.estimate);
+  out->resets += result.replaced;
+  out->steps = k + 1;
+  const double off = std::hypot(e.x - truth.x_mm, e.y - truth.y_mm);
+  if (off > kConfusionErrorMm && std::hypot(e.sd_x, e.sd_y) < kConfusionSpreadMm) out->confused = true;
+  track_recovery(k);
+  if (o.progress) o.progress(k + 1, t + kStepSeconds);
+  if (o.trace) out->trace.push_back(trace_step(t, truth, e, c, head, used, seen, result, *filter));
+  return true;
+}
+
+// The fault over (its last step done), the steps until the estimate is
+// within kRecoveredMm of the truth.
+void ReturnLoop::track_recovery(int k) {
+  if (fault.end_step < 0 || k < fault.end_step - 1) return;
+  out->fault_ended = true;
+  if (out->recovery_steps < 0 && std::hypot(e.x - truth.x_mm, e.y - truth.y_mm) <= kRecoveredMm) {
+    out->recovery_steps = k - (fault.end_step - 1);
+  }
+}
+
+}  // namespace
+
+bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* error) {
+  *out = ReturnRun{};
+  out->run = run;
+  if (o.observe == ObserveMode::model && fault_needs_frames(o.fault)) {
+    *error = std::string("the fault ") + fault_name(o.fault) + " needs frames mode";
+    return false;
+  }
+  ReturnLoop l(o, run, out);
+  if (!init_filter(o, &l.start_rng, l.filter.get())) {
+    *error = "the filter refused its parameters";
+    return false;
+  }
+  PoseEstimate pe{};
+  estimate_pose(*l.filter, &pe);
+  l.e = estimate_of(pe);
+  const int max_steps = static_cast<int>(o.max_seconds / kStepSeconds);
+  for (int k = 0; k < max_steps && !l.over; ++k) {
+    if (!l.step(k, error)) return false;
+  }
+  out->final_x_mm = l.truth.x_mm;
+  out->final_y_mm = l.truth.y_mm;
+  out->e_x_mm = l.truth.x_mm - kGoalX;
   if (!out->stopped) out->t_g_s = -1;
   return true;
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/faults.hpp"
 #include "sim/observe.hpp"
 #include "sim/walker.hpp"
 #include "turf/localization.hpp"
@@ -40,6 +41,10 @@ constexpr double kSettledSeconds = 5.0;
 // Line confusion (Fig. 6.11-6.12): the estimate off by more than this while
 // its spread sqrt(sd_x^2 + sd_y^2) is below kConfusionSpreadMm.
 constexpr double kConfusionErrorMm = 500.0, kConfusionSpreadMm = 100.0;
+// Faults (ReturnOptions::fault): when one begins, and what recovered means
+// (the estimate's position within this of the truth).
+constexpr int kFaultDelayMaxSteps = 6;
+constexpr double kRecoveredMm = 100.0;
 
 struct ReturnOptions {
   ReturnCondition condition = ReturnCondition::lines;
@@ -61,6 +66,10 @@ struct ReturnOptions {
   FilterParams filter = kDefaultFilterParams;
   GaitModel gait;
   RenderSettings render = RenderSettings::thesis_conditions();
+  // A fault injected into the run (sim/faults.hpp, docs/reliability.md):
+  // it begins 0 .. kFaultDelayMaxSteps steps (drawn) after the first
+  // measuring step. none: the same window is drawn, with no effect.
+  FaultClass fault = FaultClass::none;
   bool trace = false;  // keep every step, with its particles (for the pictures)
   std::function<void(int step, double t_s)> progress;  // called after every step, when set
 };
@@ -86,6 +95,17 @@ struct ReturnRun {
   int collisions = 0;    // steps blocked by the standing robot
   int wall_contacts = 0; // steps blocked by a wall
   int steps = 0;
+  // The fault's window of steps [first, end) (-1: the run never measured);
+  // whether its last step was walked before the run was over; the steps
+  // after it until the estimate was within kRecoveredMm (0: at once; -1: not
+  // in the run).
+  int fault_first_step = -1, fault_end_step = -1;
+  bool fault_ended = false;
+  int recovery_steps = -1;
+  // Promises broken: a core call's status outside its contract, the
+  // filter's invariants (sim/filter_checks.hpp); the first few described.
+  long broken = 0;
+  std::vector<std::string> first_broken;
   std::vector<ReturnStep> trace;
 };
 

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "host/camera_state.hpp"
+#include "sim/filter_checks.hpp"
 #include "sim/return_task.hpp"
 #include "sim/view.hpp"
 #include "target/digest.hpp"
@@ -66,27 +67,17 @@ void fault(SoakReport* out, long frame, const std::string& what) {
   if (out->first_faults.size() < 10) out->first_faults.push_back("frame " + std::to_string(frame) + ": " + what);
 }
 
-// The library's promises after one process_frame call.
+// The library's promises after one process_frame call (filter_checks.hpp).
 void check_frame(Status s, const FrameResult& r, const ParticleFilter& f, long frame, SoakReport* out) {
   ++out->statuses[status_name(s)];
-  if (s != Status::ok && s != Status::domain_error) fault(out, frame, std::string("process_frame: ") + status_name(s));
-  if (r.camera != Status::ok) fault(out, frame, std::string("camera: ") + status_name(r.camera));
-  std::uint64_t sum = 0;
-  bool beyond = false;
-  for (const Particle& p : f.particles) {
-    sum += p.weight;
-    beyond = beyond || p.pose.x < -kPoseLimit || p.pose.x > kPoseLimit || p.pose.y < -kPoseLimit || p.pose.y > kPoseLimit;
-  }
-  // Only the ratios matter, and a reset may raise the sum (localization.hpp): 0 is the broken promise.
-  if (sum == 0) fault(out, frame, "the weights sum to 0");
-  if (beyond) fault(out, frame, "a particle beyond kPoseLimit");
-  if ((f.rng.s[0] | f.rng.s[1] | f.rng.s[2] | f.rng.s[3]) == 0) fault(out, frame, "the generator's state is all zero");
+  std::vector<std::string> broken;
+  if (s != Status::ok && s != Status::domain_error) broken.push_back(std::string("process_frame: ") + status_name(s));
+  if (r.camera != Status::ok) broken.push_back(std::string("camera: ") + status_name(r.camera));
+  check_filter_state(f, &broken);
+  if (s == Status::ok) check_estimate(r.step.estimate, &broken);
+  for (const std::string& b : broken) fault(out, frame, b);
   if (s != Status::ok) return;
   const PoseEstimate& e = r.step.estimate;
-  if (e.sd_x < 0 || e.sd_y < 0 || e.sd_theta_deg_q16 < 0) fault(out, frame, "a negative spread");
-  if (e.mean.x < -kPoseLimit || e.mean.x > kPoseLimit || e.mean.y < -kPoseLimit || e.mean.y > kPoseLimit) {
-    fault(out, frame, "the estimate beyond kPoseLimit");
-  }
   if (!inside_field(e.mean.x, e.mean.y)) {
     const double ax = std::fabs(e.mean.x / 16.0), ay = std::fabs(e.mean.y / 16.0);
     const double outside_mm = std::max({ax - 1400, ay - 900, (ax + ay - 2000) / std::sqrt(2.0)});
