@@ -66,7 +66,7 @@ bool write_return_files(const SimulateOptions& o, const eval::ReturnExperiment& 
 }
 
 // Bad usage (exit 2) when the fault asked for needs frames mode and the model is asked for.
-bool fault_needs_frames(const SimulateOptions& o, const CLI::App& app, int* status) {
+bool refuse_fault_without_frames(const SimulateOptions& o, const CLI::App& app, int* status) {
   if (o.observe == sim::ObserveMode::frames || !sim::fault_needs_frames(o.fault)) return false;
   *status = fail(Status::invalid_argument,
                  std::string("--fault ") + sim::fault_name(o.fault) + " needs --observe frames; " + usage_line(app), true);
@@ -75,7 +75,7 @@ bool fault_needs_frames(const SimulateOptions& o, const CLI::App& app, int* stat
 
 int return_task(const SimulateOptions& o, const CLI::App& app) {
   int refused = 0;
-  if (fault_needs_frames(o, app, &refused)) return refused;
+  if (refuse_fault_without_frames(o, app, &refused)) return refused;
   eval::ReturnExperiment e;
   e.options.condition = o.condition;
   e.options.observe = o.observe;
@@ -114,7 +114,7 @@ int return_task(const SimulateOptions& o, const CLI::App& app) {
 
 int avoidance_task(const SimulateOptions& o, bool lines, const CLI::App& app) {
   int refused = 0;
-  if (lines && fault_needs_frames(o, app, &refused)) return refused;
+  if (lines && refuse_fault_without_frames(o, app, &refused)) return refused;
   sim::AvoidOptions ao;
   ao.observe = o.observe;
   ao.seed = o.seed;
