@@ -40,7 +40,7 @@ enum class FaultClass : std::uint8_t {
   turn_not_made,   // one step's odometry says a turn of 45 deg the legs did not make
   frames_dropped,  // no frame for the window (5 s): the filter runs on odometry alone
   kidnap,          // the robot put down at a random pose (one step)
-  mixed,           // every step one of the frame faults or a dropped frame, both joints off, both odometry faults
+  mixed,           // every step a frame fault, a dropped frame or none; the head and a leg off; both odometry faults
 };
 constexpr int kFaultClassCount = 13;
 extern const EnumName<FaultClass> kFaultClassNames[kFaultClassCount];
