@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "sim/filter_checks.hpp"
 #include "sim/view.hpp"
 #include "turf/field.hpp"
 
@@ -319,7 +320,7 @@ bool run_avoid_lines(const AvoidOptions& o, LineAvoidance* out, std::string* err
       return false;
     }
     for (const std::string& b : seen.broken) {
-      if (out->broken++ < 10) out->first_broken.push_back("step " + std::to_string(k) + ": " + b);
+      keep_broken("step " + std::to_string(k), b, &out->broken, &out->first_broken);
     }
     bool stopped = false;
     a.pending = line_decision(seen, kAvoidLineMm, &a, &stopped);

@@ -30,5 +30,10 @@ void check_estimate(const PoseEstimate& e, std::vector<std::string>* broken) {
   if (beyond_limit(e.mean)) broken->push_back("the estimate beyond kPoseLimit");
 }
 
+void keep_broken(const std::string& where, const std::string& what, long* count, std::vector<std::string>* first) {
+  ++*count;
+  if (first->size() < kFirstBrokenKept) first->push_back(where + ": " + what);
+}
+
 }  // namespace sim
 }  // namespace turf

@@ -1,9 +1,10 @@
 // The library's promises about a particle filter after a step
-// (localization.hpp), checked by the soak and by the fault runs (host only):
-// each broken promise is described in one line.
+// (localization.hpp), checked by the soak and by the fault runs (host only),
+// each broken promise described in one line; and how both keep them.
 #ifndef TURF_SIM_FILTER_CHECKS_HPP
 #define TURF_SIM_FILTER_CHECKS_HPP
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,11 @@ void check_filter_state(const ParticleFilter& filter, std::vector<std::string>* 
 // An estimate srl_step returned with ok: spreads not negative, the mean
 // within +-kPoseLimit.
 void check_estimate(const PoseEstimate& estimate, std::vector<std::string>* broken);
+
+// One broken promise counted in *count, and described as "WHERE: WHAT" in
+// *first while it holds fewer than kFirstBrokenKept.
+constexpr std::size_t kFirstBrokenKept = 10;
+void keep_broken(const std::string& where, const std::string& what, long* count, std::vector<std::string>* first);
 
 }  // namespace sim
 }  // namespace turf

@@ -173,8 +173,7 @@ struct ReturnLoop {
   }
 
   void broke(int k, const std::string& what) {
-    ++out->broken;
-    if (out->first_broken.size() < 10) out->first_broken.push_back("step " + std::to_string(k) + ": " + what);
+    keep_broken("step " + std::to_string(k), what, &out->broken, &out->first_broken);
   }
   bool step(int k, std::string* error);
   void track_recovery(int k);

@@ -63,8 +63,7 @@ bool render_step(const SoakOptions& o, const FieldPose& truth, const Command& c,
 }
 
 void fault(SoakReport* out, long frame, const std::string& what) {
-  ++out->faults;
-  if (out->first_faults.size() < 10) out->first_faults.push_back("frame " + std::to_string(frame) + ": " + what);
+  keep_broken("frame " + std::to_string(frame), what, &out->faults, &out->first_faults);
 }
 
 // The library's promises after one process_frame call (filter_checks.hpp).
