@@ -162,7 +162,7 @@ void ref_weigh_line(benchmark::State& state, int k, int kind) {
   const Scenario& s = scenario(k);
   if (!ready(state, s)) return;
   ref_weigh(state, s, [&](const ref::PoseD& pose) {
-    return ref::line_likelihood(pose, s.ref_lines[kind], ref::Cutoff::exponent16);
+    return ref::line_likelihood(pose, s.ref_lines[kind], kDefaultFilterParams, ref::Cutoff::exponent16);
   });
 }
 

@@ -30,44 +30,31 @@ int srl_build_states(SrlState* states) {
 
 // How the line kernel's tests sort a reading's (particle, candidate) pairs:
 // in the particle's window (tested at all), within the lambda reach of
-// lambda_j's table interval, within both reaches (the Gaussian's sigmas
-// interpolated), and with an exponent below 16 (exp evaluated). The kernel's
-// own tests, repeated (line_kernel.hpp).
+// lambda_j's interval, within both reaches, and with a density above 0 (exp evaluated):
+// the kernel's own tests (line_kernel.hpp), counted.
 struct SrlReachCounts {
   std::int32_t in_window, in_lambda, in_both, exps;
 };
 SrlReachCounts srl_reach_counts(const LineReading& r, const ParticleFilter& f) {
   SrlReachCounts n{0, 0, 0, 0};
   line_kernel::LineContext c{};
-  if (!line_kernel::make_context(r, &c)) return n;
+  if (!line_kernel::make_context(r, f.params.line_zeta_sd_scale, &c)) return n;
   static line_kernel::CandidateWindows windows;
   line_kernel::make_windows(c, &windows);
   for (const Particle& particle : f.particles) {
     const mm_q4 x = clamp_to_pose_limit(particle.pose.x), y = clamp_to_pose_limit(particle.pose.y);
     const Angle zeta_plus_theta = c.zeta + particle.pose.theta;
-    const auto count = [&](const SrlLine& line, mm_q4 s) {
-      ++n.in_window;
-      const mm_q4 lambda_j = s < 0 ? -s : s;
-      const std::uint32_t k = static_cast<std::uint32_t>(lambda_j) >> kLineNoiseStepShift;
-      const LineReach& reach = kLineReach.r[k < kLineNoiseSteps ? k : kLineNoiseSteps];
-      const std::uint32_t dlambda = abs_u32(c.lambda - lambda_j);
-      if (dlambda >= reach.lambda_q4) return;
-      ++n.in_lambda;
-      const Angle foot = s >= 0 ? line.foot_if_below : line.foot_if_above;
-      const std::uint32_t dzeta = abs_u32((zeta_plus_theta - foot).signed_bam() >> 12);
-      if (dzeta >= reach.zeta) return;
-      ++n.in_both;
-      const LineNoise noise = likelihood::line_noise_at(lambda_j);
-      std::uint32_t a = 0, b = 0;
-      if (likelihood::t_squared(dlambda, noise.inv_lambda_q30, &a) &&
-          likelihood::t_squared(dzeta, noise.inv_zeta_q30, &b) && a + b < likelihood::kELimitQ16) {
-        ++n.exps;
-      }
-    };
-    const int row = line_kernel::window_row(x, y, zeta_plus_theta);
+    const int row = line_kernel::window_row(windows, x, y, zeta_plus_theta);
     for (int w = 0; w < windows.count[row]; ++w) {
       const SrlLine& line = kSrlLines.line[windows.line[row][w]];
-      count(line, line.rho - line_kernel::project(line.direction, x, y));
+      const mm_q4 s = line.rho - line_kernel::project(line.direction, x, y);
+      line_kernel::PairTerms t{};
+      ++n.in_window;
+      const bool in_both = line_kernel::within_reach(c, line, s, zeta_plus_theta, &t);
+      n.in_lambda += t.dlambda < likelihood::noise_entry(t.lambda_j).reach_lambda_q4 ? 1 : 0;
+      if (!in_both) continue;
+      ++n.in_both;
+      n.exps += line_kernel::pair_gaussian(c, t) != 0 ? 1 : 0;
     }
   }
   return n;

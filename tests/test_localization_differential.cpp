@@ -2,7 +2,7 @@
 // (src/reference/localization.hpp), stage by stage with identical inputs: the
 // core's particles, readings and random draws converted exactly to double.
 //
-//   tables    kSinTable, kGaussQuantiles, kExp2Table, kLineNoise against libm
+//   tables    kSinTable, kGaussQuantiles, kExp2Table, line_noise against libm
 //             and the printed formulas, each within its stated bound
 //   spread    step_spread equal to the documented rounding of the formula
 //   predict   every pose equal to eq. 4.3.5 in double rounded to 1/16 mm,
@@ -102,16 +102,16 @@ TEST(LocalizationDifferential, LineLikelihoodsWithinTheStatedBound) {
       LikelihoodTally& t = kinds[static_cast<int>(kind)];
       const LineReading reading = line_reading(truth, kind, s % 4 != 0, &r);
       const ref::LineReadingD rd = ref::from_core(reading);
-      const double best = ref::line_best(rd) * ref::kLikelihoodScale;
+      const double best = ref::line_best(rd, kDefaultFilterParams) * ref::kLikelihoodScale;
       WeighResult w{};
       ASSERT_EQ(weigh_line(reading, fx.filter.get(), fx.workspace.get(), &w), Status::ok);
       t.worst_best_rel = std::max(t.worst_best_rel, std::fabs(w.best - best) / best);
       ++t.readings;
       for (int i = 0; i < kParticleCount; ++i) {
         likelihood_q31 l = 0;
-        ASSERT_EQ(line_likelihood(fx.filter->particles[i].pose, reading, &l), Status::ok);
+        ASSERT_EQ(line_likelihood(fx.filter->particles[i].pose, reading, kDefaultFilterParams, &l), Status::ok);
         ASSERT_EQ(l, fx.workspace->likelihood[i]);  // weigh_line's likelihoods are line_likelihood's
-        t.add(l, ref::line_likelihood(ref::from_core(fx.filter->particles[i].pose), rd) * ref::kLikelihoodScale, best);
+        t.add(l, ref::line_likelihood(ref::from_core(fx.filter->particles[i].pose), rd, kDefaultFilterParams) * ref::kLikelihoodScale, best);
       }
       for (Particle& p : fx.filter->particles) p.weight = kWeightTotal / kParticleCount;
     }

@@ -47,6 +47,23 @@ StepReadings step_readings(const ref::PoseD& truth, int step, const FilterParams
   return readings;
 }
 
+// One step of a walk for both filters: the odometry, the core's readings and
+// the same readings in double.
+struct WalkStep {
+  Odometry odometry;
+  StepReadings readings;
+  std::vector<ref::LineReadingD> lines;
+  std::vector<ref::LandmarkReadingD> landmarks;
+};
+WalkStep walk_step(Rng* r, ref::PoseD* truth, int step, const FilterParams& params) {
+  WalkStep w{};
+  w.odometry = walk_truth(r, truth);
+  w.readings = step_readings(*truth, step, params, r);
+  for (int i = 0; i < w.readings.line_count; ++i) w.lines.push_back(ref::from_core(w.readings.lines[i]));
+  for (int i = 0; i < w.readings.landmark_count; ++i) w.landmarks.push_back(ref::from_core(w.readings.landmarks[i]));
+  return w;
+}
+
 // The two filters' estimates over all steps: how far apart, how far apart
 // while the generators are in step, and each one's error from the truth.
 struct EndToEndTally {
@@ -109,15 +126,10 @@ TEST(LocalizationDifferential, EndToEndTheFixedFilterFollowsTheDoubleOne) {
     ref::init_gaussian(seed, params, ref::from_core(start), 100, 10, ref_filter.get());
     bool in_step = true;
     for (int step = 0; step < kSteps; ++step) {
-      const Odometry o = walk_truth(&r, &truth);
-      const StepReadings readings = step_readings(truth, step, params, &r);
-      std::vector<ref::LineReadingD> lines;
-      std::vector<ref::LandmarkReadingD> landmarks;
-      for (int i = 0; i < readings.line_count; ++i) lines.push_back(ref::from_core(readings.lines[i]));
-      for (int i = 0; i < readings.landmark_count; ++i) landmarks.push_back(ref::from_core(readings.landmarks[i]));
+      const WalkStep w = walk_step(&r, &truth, step, params);
       StepResult got{};
-      ASSERT_EQ(srl_step(o, readings, fx.filter.get(), fx.workspace.get(), &got), Status::ok);
-      const ref::StepResultD want = ref::srl_step(o, lines, landmarks, ref_filter.get());
+      ASSERT_EQ(srl_step(w.odometry, w.readings, fx.filter.get(), fx.workspace.get(), &got), Status::ok);
+      const ref::StepResultD want = ref::srl_step(w.odometry, w.lines, w.landmarks, ref_filter.get());
       ASSERT_TRUE(want.estimate.ok);
       in_step = in_step && std::memcmp(&fx.filter->rng, &ref_filter->rng, sizeof(Rng)) == 0;
       t.add(got.estimate, want.estimate, truth, in_step);
@@ -139,10 +151,13 @@ TEST(LocalizationDifferential, EndToEndTheFixedFilterFollowsTheDoubleOne) {
               t.sum_err_ref / n, med_href, t.sum_herr_ref / n);
   EXPECT_GT(t.lockstep, t.steps / 8);  // a re-placement decided differently near the ESS threshold ends it
   // Measured on the host's 16 walks (the MIPS runs take the first 6 of them):
-  // in step 19.2 mm and 0.90 deg, 1.49 and 0.39 spreads (docs/localization.md).
-  // The bounds are those plus half, the heading's spread 1.0 (it was 0.87 in
-  // an earlier state of the filter: it moves with the code more than the others).
-  EXPECT_LE(t.worst_lock_xy, 29.0);
+  // in step 20.1 mm and 1.07 deg, 1.26 and 0.57 spreads (docs/localization.md).
+  // The in-step worst moves most with the seed (19-43 mm over seeds 909, 911,
+  // 913, 917 with sigma_zeta the reading's, 18-67 mm before): its bound is 50
+  // mm, not this seed's plus half; the heading's 1.35 deg and the spreads'
+  // 2.25 and 1.0 are this seed's plus a quarter to a half (the heading's
+  // spread moved between 0.39 and 0.87 in earlier states).
+  EXPECT_LE(t.worst_lock_xy, 50.0);
   EXPECT_LE(t.worst_lock_theta, 1.35);
   EXPECT_LE(t.worst_norm, 2.25);
   EXPECT_LE(t.worst_norm_theta, 1.0);
@@ -151,6 +166,54 @@ TEST(LocalizationDifferential, EndToEndTheFixedFilterFollowsTheDoubleOne) {
   EXPECT_LE(med_ref, 1.25 * med_core + 5.0);
   EXPECT_LE(med_hcore, 1.25 * med_href + 0.5);
   EXPECT_LE(med_href, 1.25 * med_hcore + 0.5);
+}
+
+// What taking sigma_zeta at the read lambda costs (docs/localization.md,
+// "The angle noise at the read distance"): the double filter with it and with
+// the thesis's sigma_zeta at each candidate's lambda_j, on the same walks and
+// readings as above, each one's median and mean error from the truth.
+// Measured (16 walks, the default scale 1.8 on both): medians 15.4 against
+// 15.2 mm (means 23.7, 23.3); unscaled, over seeds 909, 911, 913, 917: 14.5
+// against 15.0, 12.9 / 13.1, 14.6 / 13.2, 14.0 / 14.2 mm: within the seeds'
+// own spread.
+TEST(LocalizationDifferential, TheAngleNoiseAtTheReadDistanceCostsNoAccuracy) {
+  auto at_read = std::make_unique<ref::Filter>(), at_candidate = std::make_unique<ref::Filter>();
+  Rng r{};
+  rng_seed(909, &r);
+  const int runs = kStride > 1 ? 6 : 16;
+  std::vector<double> err[2];
+  double sum[2] = {0, 0};
+  for (int run = 0; run < runs; ++run) {
+    ref::PoseD truth = random_truth(&r);
+    const FilterParams params = kDefaultFilterParams;
+    const auto seed = static_cast<std::uint32_t>(5000 + run);
+    const Pose start{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
+    ref::Filter* filters[2] = {at_read.get(), at_candidate.get()};
+    for (ref::Filter* f : filters) ref::init_gaussian(seed, params, ref::from_core(start), 100, 10, f);
+    at_candidate->zeta_at = ref::ZetaNoiseAt::candidate;
+    for (int step = 0; step < 40; ++step) {
+      const WalkStep w = walk_step(&r, &truth, step, params);
+      for (int k = 0; k < 2; ++k) {
+        const ref::StepResultD got = ref::srl_step(w.odometry, w.lines, w.landmarks, filters[k]);
+        ASSERT_TRUE(got.estimate.ok);
+        err[k].push_back(std::hypot(got.estimate.mean.x - truth.x, got.estimate.mean.y - truth.y));
+        sum[k] += err[k].back();
+      }
+    }
+  }
+  double median[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    std::vector<double> v = err[k];
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    median[k] = v[v.size() / 2];
+  }
+  const double n = static_cast<double>(err[0].size());
+  std::printf("  sigma_zeta at the read lambda: error from the truth, median (mean) %.1f (%.1f) mm; at each "
+              "candidate's lambda_j (the thesis) %.1f (%.1f) mm\n",
+              median[0], sum[0] / n, median[1], sum[1] / n);
+  // Within a tenth plus 2 mm of the thesis's, median and mean.
+  EXPECT_LE(median[0], 1.1 * median[1] + 2.0);
+  EXPECT_LE(sum[0], 1.1 * sum[1] + 2.0 * n);
 }
 
 }  // namespace

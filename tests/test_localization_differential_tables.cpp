@@ -58,30 +58,64 @@ TEST(LocalizationTables, Exp2TableIsLibmWithinOneAndAHalfUnits) {
   EXPECT_LE(worst, 1.5);
 }
 
+// The noise model against eq. 4.3.12-4.3.13 in double: kLineNoise's 1 /
+// (sqrt 2 sigma_lambda) at its 16 mm steps; the reading's 1 / (sqrt 2
+// sigma_zeta) at every 1/16 mm from 0 to kLineNoiseLimit (from sigma_zeta
+// rounded to 1e-7 deg: 1.5e-8 of itself, 0.001 unit at most) and the peak of
+// line_noise(lambda_j, lambda, kQ16One) at lambda_j = lambda there, against the
+// exact peak at the interpolated sigma_lambda (rounded to a unit; its factor
+// from sigma_zeta rounded to 1e-7 of itself); the reset's sigmas at their
+// steps; clamping.
 TEST(LocalizationTables, LineNoiseIsEq4312And4313) {
   double worst_inv_l = 0, worst_inv_z = 0, worst_peak = 0, worst_sl = 0, worst_sz = 0;
+  const auto inv_lambda_of = [](double sigma) { return 1073741824.0 / (std::sqrt(2.0) * 16 * sigma); };
   for (int k = 0; k <= kLineNoiseSteps; ++k) {
-    const LineNoiseEntry& e = kLineNoise.e[k];
     const ref::LineSigmaD s = ref::line_sigma(16.0 * k);
-    const double inv_l = 1073741824.0 / (std::sqrt(2.0) * 16 * s.lambda);
-    const double inv_z = 1073741824.0 / (std::sqrt(2.0) * s.zeta * 1048576.0 / 360.0);
-    const double peak = 1.0 / (2 * kPi * s.lambda * s.zeta) * kTwo31;
-    // Units off the rounded value, beyond the relative error of the
-    // constants (2 pi as 710 / 113: 8.5e-8; 1 / sqrt 2 in q30: 7e-10).
-    worst_inv_l = std::max(worst_inv_l, std::fabs(e.inv_lambda_q30 - inv_l) - 1e-9 * inv_l);
-    worst_inv_z = std::max(worst_inv_z, std::fabs(e.inv_zeta_q30 - inv_z) - 1e-9 * inv_z);
-    worst_peak = std::max(worst_peak, std::fabs(e.peak - peak) - 1e-7 * peak);
+    const double inv_l = inv_lambda_of(s.lambda);
+    // Units off the rounded value, beyond the relative error of 1 / sqrt 2 in q30 (7e-10).
+    worst_inv_l = std::max(worst_inv_l, std::fabs(kLineNoise.e[k].inv_lambda_q30 - inv_l) - 1e-9 * inv_l);
     worst_sl = std::max(worst_sl, std::fabs(line_sigma_lambda_q4(k) - 16 * s.lambda));
     worst_sz = std::max(worst_sz, std::fabs(line_sigma_zeta_bam(k) - s.zeta * kTwo32 / 360.0));
   }
-  std::printf("  kLineNoise: worst units off (beyond the constants' relative error): 1/sigma_lambda %.3f, "
-              "1/sigma_zeta %.3f, peak %.3f, sigma_lambda %.3f, sigma_zeta %.3f\n",
+  for (mm_q4 l = 0; l <= kLineNoiseLimit; ++l) {
+    const LineNoise n = line_noise(l, l, kQ16One);
+    const ref::LineSigmaD s = ref::line_sigma(l / 16.0);
+    const double inv_z = 1073741824.0 / (std::sqrt(2.0) * s.zeta * 1048576.0 / 360.0);
+    const double peak = 1.0 / (2 * kPi * s.lambda * s.zeta) * kTwo31;
+    worst_inv_z = std::max(worst_inv_z, std::fabs(n.inv_zeta_q30 - inv_z) - 1e-9 * inv_z);
+    // Beyond the interpolation's own error (sigma_lambda between the steps)
+    // and the constants' relative error (2 pi as 710 / 113: 8.5e-8).
+    const double exact_peak_of_table = peak * n.inv_lambda_q30 / inv_lambda_of(s.lambda);
+    worst_peak = std::max(worst_peak, std::fabs(n.peak - exact_peak_of_table) - 1e-7 * exact_peak_of_table);
+    ASSERT_TRUE(n.peak > 0 && n.peak < (1u << 24) && n.inv_lambda_q30 < (1u << 23) && n.inv_zeta_q30 < (1u << 17)) << l;
+  }
+  std::printf("  line noise: worst units off: kLineNoise 1/sigma_lambda %.3f, 1/sigma_zeta %.4f, the peak %.3f; "
+              "the reset's sigma_lambda %.3f, sigma_zeta %.3f\n",
               worst_inv_l, worst_inv_z, worst_peak, worst_sl, worst_sz);
   EXPECT_LE(worst_inv_l, 0.5 + 1e-6);
-  EXPECT_LE(worst_inv_z, 0.5 + 1e-6);
-  EXPECT_LE(worst_peak, 1.0);
+  EXPECT_LE(worst_inv_z, 0.5 + 1e-3);
+  EXPECT_LE(worst_peak, 0.5 + 0.1);
   EXPECT_LE(worst_sl, 0.5 + 1e-6);
   EXPECT_LE(worst_sz, 0.5 + 1e-3);
+  // Clamped: below 0 as at 0, beyond the limit as at it.
+  const LineNoise at0 = line_noise(0, 0, kQ16One), below = line_noise(-5, -5, kQ16One), end = line_noise(kLineNoiseLimit, kLineNoiseLimit, kQ16One);
+  const LineNoise beyond = line_noise(kLineNoiseLimit + 1000, kLineNoiseLimit + 1000, kQ16One);
+  EXPECT_EQ(below.peak, at0.peak);
+  EXPECT_EQ(below.inv_lambda_q30, at0.inv_lambda_q30);
+  EXPECT_EQ(below.inv_zeta_q30, at0.inv_zeta_q30);
+  EXPECT_EQ(beyond.peak, end.peak);
+  EXPECT_EQ(beyond.inv_lambda_q30, end.inv_lambda_q30);
+  EXPECT_EQ(beyond.inv_zeta_q30, end.inv_zeta_q30);
+  // The scale multiplies sigma_zeta: 1 / (sqrt 2 sigma_zeta) and the peak
+  // divided by it (within their rounding); clamped to [1, 4].
+  const LineNoise thesis = line_noise(1000 * 16, 1000 * 16, kQ16One), wide = line_noise(1000 * 16, 1000 * 16, 117965);
+  EXPECT_NEAR(wide.inv_zeta_q30, thesis.inv_zeta_q30 / 1.8, 1.0);
+  EXPECT_NEAR(wide.peak, thesis.peak / 1.8, 1.0);
+  EXPECT_EQ(line_noise(100, 100, 0).peak, line_noise(100, 100, kQ16One).peak);
+  EXPECT_EQ(line_noise(100, 100, 9 * kQ16One).peak, line_noise(100, 100, 4 * kQ16One).peak);
+  // The two parts are the candidate's and the reading's.
+  EXPECT_EQ(line_noise(1000 * 16, 200 * 16, kQ16One).inv_lambda_q30, line_noise(1000 * 16, 1500 * 16, kQ16One).inv_lambda_q30);
+  EXPECT_EQ(line_noise(200 * 16, 1000 * 16, kQ16One).inv_zeta_q30, line_noise(1500 * 16, 1000 * 16, kQ16One).inv_zeta_q30);
 }
 
 }  // namespace

@@ -94,8 +94,8 @@ TEST(Localization, StepsReadAPoseBeyondTheLimitAsAtIt) {
   const LineReading line{LineKind::unknown, q4(98600), angle_of(150)};
   const LandmarkReading landmark{0, q4(900), angle_of(-20)};
   likelihood_q31 a = 1, line_at_limit = 2, b = 3, landmark_at_limit = 4;
-  ASSERT_EQ(line_likelihood(far, line, &a), Status::ok);
-  ASSERT_EQ(line_likelihood(at_limit, line, &line_at_limit), Status::ok);
+  ASSERT_EQ(line_likelihood(far, line, kDefaultFilterParams, &a), Status::ok);
+  ASSERT_EQ(line_likelihood(at_limit, line, kDefaultFilterParams, &line_at_limit), Status::ok);
   EXPECT_EQ(a, line_at_limit);
   EXPECT_GT(line_at_limit, 0u);  // read at the limit (100 m), not at 134 km
   ASSERT_EQ(landmark_likelihood(far, landmark, kDefaultFilterParams, &b), Status::ok);

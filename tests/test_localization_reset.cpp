@@ -25,7 +25,7 @@ TEST(Localization, DrawsFromALineReadingReproduceIt) {
     ASSERT_EQ(draw_from_line(r, 8, &rng, &p), Status::ok);
     EXPECT_TRUE(inside_field(p.x, p.y));
     likelihood_q31 l = 0;
-    ASSERT_EQ(line_likelihood(p, r, &l), Status::ok);
+    ASSERT_EQ(line_likelihood(p, r, kDefaultFilterParams, &l), Status::ok);
     EXPECT_GT(l, 0u);  // drawn with the reading's own noise: within 5.66 sd of one wall
   }
   Pose untouched{1, 2, Angle{3}};

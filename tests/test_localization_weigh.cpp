@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/localization/likelihood_kernel.hpp"
+#include "core/localization/line_kernel.hpp"
 #include "localization_fixtures.hpp"
 #include "turf/localization.hpp"
 #include "turf/tables.hpp"
@@ -18,33 +20,42 @@ namespace {
 // ------------------------------------------------------------------ weigh
 
 TEST(Localization, LineLikelihoodPeaksAtTheTruthAndFollowsEq4314) {
+  FilterParams thesis = kDefaultFilterParams;  // sigma_zeta as eq. 4.3.13 prints it
+  thesis.line_zeta_sd_scale = kQ16One;
   const TruePose truth{-500, 200, 70};
   const LineReading r = exact_line_reading(truth, 0, LineKind::wall);  // touch line 1, 700 mm away
   const Pose at{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
   likelihood_q31 l0 = 0;
-  ASSERT_EQ(line_likelihood(at, r, &l0), Status::ok);
+  ASSERT_EQ(line_likelihood(at, r, thesis, &l0), Status::ok);
   // At the truth: the candidate's peak over the 8 walls, 1 / (2 pi s_l s_z) / 8.
   const double sl = 0.0002 * 700 * 700 - 0.0869 * 700 + 19.695, sz = 0.0000007 * 700 * 700 + 0.0007 * 700 + 3.3993;
   const double peak = 1.0 / (2 * kPi * sl * sz) / 8 * 2147483648.0;
   EXPECT_NEAR(l0, peak, peak * 2e-3);
-  // One sigma_lambda nearer the wall: exp(-1/2) of it (sigma at the new lambda_j).
+  // One sigma_lambda nearer the wall: exp(-1/2) of it, sigma_lambda at the
+  // new lambda_j, sigma_zeta at the read lambda.
   const Pose nearer{q4(truth.x), q4(truth.y + sl), at.theta};
   likelihood_q31 l1 = 0;
-  ASSERT_EQ(line_likelihood(nearer, r, &l1), Status::ok);
-  const double lj = 700 - sl, slj = 0.0002 * lj * lj - 0.0869 * lj + 19.695,
-               szj = 0.0000007 * lj * lj + 0.0007 * lj + 3.3993;
-  const double expected = 1.0 / (2 * kPi * slj * szj) / 8 * std::exp(-sl * sl / (2 * slj * slj)) * 2147483648.0;
+  ASSERT_EQ(line_likelihood(nearer, r, thesis, &l1), Status::ok);
+  const double lj = 700 - sl, slj = 0.0002 * lj * lj - 0.0869 * lj + 19.695;
+  const double expected = 1.0 / (2 * kPi * slj * sz) / 8 * std::exp(-sl * sl / (2 * slj * slj)) * 2147483648.0;
   EXPECT_NEAR(l1, expected, expected * 5e-3);
   // Turned by 2 sigma_zeta: exp(-2).
   const Pose turned{at.x, at.y, angle_of(truth.theta + 2 * sz)};
   likelihood_q31 l2 = 0;
-  ASSERT_EQ(line_likelihood(turned, r, &l2), Status::ok);
+  ASSERT_EQ(line_likelihood(turned, r, thesis, &l2), Status::ok);
   EXPECT_NEAR(l2, peak * std::exp(-2.0), peak * std::exp(-2.0) * 5e-3);
   // 400 mm nearer (34 sd at lambda_j = 300 mm): 0.
   const Pose far{q4(truth.x), q4(truth.y + 400), at.theta};
   likelihood_q31 l3 = 1;
-  ASSERT_EQ(line_likelihood(far, r, &l3), Status::ok);
+  ASSERT_EQ(line_likelihood(far, r, thesis, &l3), Status::ok);
   EXPECT_EQ(l3, 0u);
+  // The default scale widens sigma_zeta: turned by 2 sigma_zeta is exp(-2 / 1.8^2), the peak 1 / 1.8.
+  const double scale = kDefaultFilterParams.line_zeta_sd_scale / 65536.0;
+  likelihood_q31 l4 = 0, l5 = 0;
+  ASSERT_EQ(line_likelihood(at, r, kDefaultFilterParams, &l4), Status::ok);
+  ASSERT_EQ(line_likelihood(turned, r, kDefaultFilterParams, &l5), Status::ok);
+  EXPECT_NEAR(l4, peak / scale, peak / scale * 2e-3);
+  EXPECT_NEAR(l5, peak / scale * std::exp(-2.0 / (scale * scale)), peak / scale * 5e-3);
 }
 
 TEST(Localization, ZetaDifferencesWrapAroundTheCircle) {
@@ -55,8 +66,8 @@ TEST(Localization, ZetaDifferencesWrapAroundTheCircle) {
   const LineReading off{LineKind::wall, exact.lambda, exact.zeta - angle_of(0.2)};
   likelihood_q31 a = 0, b = 0;
   const Pose at{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
-  ASSERT_EQ(line_likelihood(at, exact, &a), Status::ok);
-  ASSERT_EQ(line_likelihood(at, off, &b), Status::ok);
+  ASSERT_EQ(line_likelihood(at, exact, kDefaultFilterParams, &a), Status::ok);
+  ASSERT_EQ(line_likelihood(at, off, kDefaultFilterParams, &b), Status::ok);
   // The pair straddles +-180 deg: the candidate just above -180, the reading just below +180.
   EXPECT_NEAR(deg_of(exact.zeta), -179.9, 1e-3);
   EXPECT_NEAR(deg_of(off.zeta), 179.9, 1e-3);
@@ -69,9 +80,9 @@ TEST(Localization, EachKindWeighsItsOwnCandidates) {
   const Pose at{q4(truth.x), q4(truth.y), angle_of(truth.theta)};
   const LineReading line = exact_line_reading(truth, 8, LineKind::line);  // penalty line 1 (x = -950), 250 mm
   likelihood_q31 as_line = 0, as_unknown = 0, as_wall = 1;
-  ASSERT_EQ(line_likelihood(at, line, &as_line), Status::ok);
-  ASSERT_EQ(line_likelihood(at, LineReading{LineKind::unknown, line.lambda, line.zeta}, &as_unknown), Status::ok);
-  ASSERT_EQ(line_likelihood(at, LineReading{LineKind::wall, line.lambda, line.zeta}, &as_wall), Status::ok);
+  ASSERT_EQ(line_likelihood(at, line, kDefaultFilterParams, &as_line), Status::ok);
+  ASSERT_EQ(line_likelihood(at, LineReading{LineKind::unknown, line.lambda, line.zeta}, kDefaultFilterParams, &as_unknown), Status::ok);
+  ASSERT_EQ(line_likelihood(at, LineReading{LineKind::wall, line.lambda, line.zeta}, kDefaultFilterParams, &as_wall), Status::ok);
   EXPECT_NEAR(as_unknown, as_line * 3.0 / 11.0, as_line * 0.01);  // 1/11 of the sum against 1/3
   EXPECT_EQ(as_wall, 0u);  // no wall 250 mm away in that direction
 }
@@ -104,24 +115,53 @@ TEST(Localization, WeighMultipliesTheWeightsByTheLikelihoods) {
   EXPECT_LT(sum, std::uint64_t{1} << 31);
 }
 
-// kLineReach: for each interval, the least difference whose t reaches 4 at
-// the interval's smaller 1 / (sqrt 2 sigma), so that a pair at or beyond it
-// has t >= 4 whatever the interpolation gives, and one below it may not.
+// The reaches: for each kLineNoise interval, the least |lambda - lambda_j|
+// whose t reaches 4 at the interval's smaller 1 / (sqrt 2 sigma_lambda), so
+// that a pair at or beyond it has t >= 4 whatever the interpolation gives,
+// and one below it may not; for each reading the least |zeta - zeta_j| whose
+// t reaches 4 at its 1 / (sqrt 2 sigma_zeta); the window's half width from it.
 TEST(Localization, LineReachIsTheLeastDifferenceWithTFour) {
   constexpr std::uint64_t kFour = std::uint64_t{1} << 32;  // t = 4 in q30
   for (int k = 0; k <= kLineNoiseSteps; ++k) {
     const LineNoiseEntry &e = kLineNoise.e[k], &next = kLineNoise.e[k < kLineNoiseSteps ? k + 1 : k];
     const std::uint64_t inv_l = std::min(e.inv_lambda_q30, next.inv_lambda_q30);
-    const std::uint64_t inv_z = std::min(e.inv_zeta_q30, next.inv_zeta_q30);
-    const LineReach& r = kLineReach.r[k];
-    EXPECT_GE(r.lambda_q4 * inv_l, kFour) << k;
-    EXPECT_LT((r.lambda_q4 - 1) * inv_l, kFour) << k;
-    EXPECT_GE(r.zeta * inv_z, kFour) << k;
-    EXPECT_LT((r.zeta - 1) * inv_z, kFour) << k;
+    EXPECT_GE(e.reach_lambda_q4 * inv_l, kFour) << k;
+    EXPECT_LT((e.reach_lambda_q4 - 1) * inv_l, kFour) << k;
   }
+  for (const uq16 scale : {uq16{kQ16One}, kDefaultFilterParams.line_zeta_sd_scale, uq16{4 * kQ16One}}) {
+    for (mm_q4 l = 0; l <= kLineNoiseLimit; l += 7) {
+      line_kernel::LineContext c{};
+      ASSERT_TRUE(line_kernel::make_context(LineReading{LineKind::unknown, l, Angle{0}}, scale, &c));
+      const std::uint64_t inv_z = c.zeta_noise.inv_zeta_q30, reach = c.zeta_noise.reach_zeta;
+      EXPECT_GE(reach * inv_z, kFour) << l;
+      EXPECT_LT((reach - 1) * inv_z, kFour) << l;
+    }
+  }
+  // The window's half width: a foot k classes off is at least (2k - 1) 22.5
+  // deg away. With the thesis's sigma_zeta its own class alone below 537
+  // mm (reach 22.5 deg), one class on each side below 3,027 mm (67.5 deg);
+  // with the default scale 1.8 one class below 1,705 mm, two below 2,850.
+  const auto width_at = [](double mm, uq16 scale) {
+    line_kernel::LineContext c{};
+    EXPECT_TRUE(line_kernel::make_context(LineReading{LineKind::wall, q4(mm), Angle{0}}, scale, &c));
+    return line_kernel::window_half_width(c);
+  };
+  EXPECT_EQ(width_at(530, kQ16One), 0);
+  EXPECT_EQ(width_at(545, kQ16One), 1);
+  EXPECT_EQ(width_at(3020, kQ16One), 1);
+  EXPECT_EQ(width_at(3035, kQ16One), 2);
+  const uq16 d = kDefaultFilterParams.line_zeta_sd_scale;
+  EXPECT_EQ(width_at(0, d), 1);
+  EXPECT_EQ(width_at(1700, d), 1);
+  EXPECT_EQ(width_at(1710, d), 2);
+  EXPECT_EQ(width_at(2840, d), 2);
+  EXPECT_EQ(width_at(2860, d), 3);
+  EXPECT_EQ(width_at(4096, 4 * kQ16One), line_kernel::kWindowAll);
   // At 1 m: sigma_lambda 132.8 mm, sigma_zeta 4.80 deg; t = 4 at 5.66 sigma.
-  EXPECT_NEAR(kLineReach.r[62].lambda_q4 / 16.0, 4 * std::sqrt(2.0) * 132.8, 4 * std::sqrt(2.0) * 3.0);
-  EXPECT_NEAR(kLineReach.r[62].zeta * 360.0 / 1048576.0, 4 * std::sqrt(2.0) * 4.80, 0.2);
+  EXPECT_NEAR(kLineNoise.e[62].reach_lambda_q4 / 16.0, 4 * std::sqrt(2.0) * 132.8, 4 * std::sqrt(2.0) * 3.0);
+  line_kernel::LineContext c{};
+  ASSERT_TRUE(line_kernel::make_context(LineReading{LineKind::wall, 1000 * 16, Angle{0}}, kQ16One, &c));
+  EXPECT_NEAR(c.zeta_noise.reach_zeta * 360.0 / 1048576.0, 4 * std::sqrt(2.0) * 4.80, 0.01);
 }
 
 // weigh_line sums candidate by candidate over the cloud (weigh_line.cpp),
@@ -142,7 +182,7 @@ int weigh_matches_line_likelihood(const LineReading& r, Fixture* fx) {
   for (int i = 0; i < kParticleCount; ++i) {
     likelihood_q31 one = 0;
     const Pose& p = before.particles[i].pose;
-    if (line_likelihood(p, r, &one) != Status::ok || fx->workspace->likelihood[i] != one) {
+    if (line_likelihood(p, r, before.params, &one) != Status::ok || fx->workspace->likelihood[i] != one) {
       ADD_FAILURE() << "particle " << i << " at (" << p.x << ", " << p.y << ") theta " << p.theta.bam << ": "
                     << fx->workspace->likelihood[i] << " against " << one << " (kind " << static_cast<int>(r.kind)
                     << ", lambda " << r.lambda << ", zeta " << r.zeta.bam << ")";
@@ -172,8 +212,9 @@ TEST(Localization, WeighLineGivesEachParticleItsLineLikelihood) {
 // only (line_kernel.hpp): samples on and 1/16 mm beside every edge its rows
 // depend on (the walls, the cut corners, the zones' x = -950, 0, 950), and
 // zeta + theta on and 1 unit beside every boundary of the foot classes,
-// against readings near and far, get the bits of all the candidates; so do
-// samples outside, which take every candidate.
+// against readings near and far (windows of every width, with the thesis's
+// sigma_zeta and the default scale), get the bits of all the candidates; so
+// do samples outside, which take every candidate.
 TEST(Localization, WeighLineWindowGivesTheBitsOfEveryCandidate) {
   std::vector<Pose> at;
   const std::int32_t xs[] = {-1400 * 16 - 1, -1400 * 16, -1400 * 16 + 1, -1200 * 16, -950 * 16 - 1, -950 * 16, -1,
@@ -204,8 +245,10 @@ TEST(Localization, WeighLineWindowGivesTheBitsOfEveryCandidate) {
   Fixture fx;
   ASSERT_EQ(init_uniform(3, kDefaultFilterParams, fx.filter.get()), Status::ok);
   std::int64_t compared = 0, nonzero = 0;
+  for (const uq16 scale : {uq16{kQ16One}, kDefaultFilterParams.line_zeta_sd_scale})
   for (LineKind kind : {LineKind::wall, LineKind::line, LineKind::unknown}) {
-    for (const double lambda_mm : {0.0, 300.0, 1200.0, 2800.0, 4500.0}) {
+    fx.filter->params.line_zeta_sd_scale = scale;
+    for (const double lambda_mm : {0.0, 300.0, 1200.0, 1750.0, 2800.0, 4500.0}) {
       for (const double zeta_deg : {-80.0, -30.0, 0.0, 45.0, 90.0}) {
         const LineReading r{kind, q4(lambda_mm), angle_of(zeta_deg)};
         std::size_t next = 0;
@@ -217,14 +260,14 @@ TEST(Localization, WeighLineWindowGivesTheBitsOfEveryCandidate) {
             fx.filter->particles[i] = Particle{p, kWeightTotal / kParticleCount};
           }
           const int n = weigh_matches_line_likelihood(r, &fx);
-          ASSERT_GE(n, 0) << "lambda " << lambda_mm << " mm, zeta " << zeta_deg << " deg";
+          ASSERT_GE(n, 0) << "lambda " << lambda_mm << " mm, zeta " << zeta_deg << " deg, scale " << scale;
           compared += kParticleCount;
           nonzero += n;
         }
       }
     }
   }
-  EXPECT_GT(compared, 200000);
+  EXPECT_GT(compared, 400000);
   EXPECT_GT(nonzero, compared / 20);  // real likelihoods, not only zeros
 }
 

@@ -138,6 +138,11 @@ struct FilterParams {
   // never keeps the samples, the best of the three rules in the closed loop
   // (docs/experiments.md, "Line confusion": 31 mm against 411 mm for lenser).
   ResetRule line_reset;
+  // The wall/line likelihood's sigma_zeta is eq. 4.3.13's times this (1.0 ..
+  // 4.0; 1.0 is the thesis's): 1.8, measured in the closed loop, where the
+  // frames' zeta errors beyond 600 mm are 1.4-1.9 times eq. 4.3.13's
+  // (docs/experiments.md, "The angle noise of the filter").
+  uq16 line_zeta_sd_scale;
 };
 extern const FilterParams kDefaultFilterParams;
 
@@ -252,26 +257,35 @@ struct LandmarkReading {
   Angle bearing;
 };
 
-// The noise model of eq. 4.3.12-4.3.13 at a predicted distance lambda_j,
-// from the table kLineNoise (every 16 mm from 0 to 4096 mm, interpolated
-// linearly; clamped beyond): 1 / (sqrt 2 sigma_lambda) per q4 mm in q30,
-// 1 / (sqrt 2 sigma_zeta) per 2^-20 turn in q30, and 1 / (2 pi sigma_lambda
-// sigma_zeta) as a likelihood_q31.
+// The factors of eq. 4.3.14 for a candidate at distance lambda_j from a
+// reading at lambda: sigma_lambda of eq. 4.3.12 at lambda_j, from the table
+// kLineNoise (every 16 mm from 0 to 4096 mm, interpolated linearly; clamped
+// beyond), and sigma_zeta of eq. 4.3.13 at the read lambda (clamped to [0,
+// kLineNoiseLimit]) times zeta_sd_scale (FilterParams::line_zeta_sd_scale,
+// clamped to [1, 4]), computed once a reading (the thesis takes it at
+// lambda_j: docs/localization.md, "The angle noise at the read distance"):
+// 1 / (sqrt 2 sigma_lambda) per q4 mm in q30, 1 / (sqrt 2 sigma_zeta) per
+// 2^-20 turn in q30, and 1 / (2 pi sigma_lambda sigma_zeta) as a
+// likelihood_q31. A negative distance is taken as 0.
+constexpr mm_q4 kLineNoiseLimit = 4096 * 16;
 struct LineNoise {
   std::uint32_t inv_lambda_q30;
   std::uint32_t inv_zeta_q30;
   likelihood_q31 peak;
 };
-LineNoise line_noise(mm_q4 lambda_j) noexcept;
+LineNoise line_noise(mm_q4 lambda_j, mm_q4 lambda, uq16 zeta_sd_scale) noexcept;
 
 // P(reading | pose) by eq. 4.3.7-4.3.18: for each candidate line j of the
 // reading's kind, lambda_j (the distance from the pose to line j) and zeta_j
 // (the direction of its foot of perpendicular, counter-clockwise from the
-// forward axis), p_j of eq. 4.3.14 with zeta - zeta_j wrapped to (-180, 180]
-// (the spec NOTE), averaged over the candidates. A candidate whose exponent
+// forward axis), p_j of eq. 4.3.14 with line_noise(lambda_j, lambda) and
+// zeta - zeta_j wrapped to (-180, 180] (the spec NOTE), averaged over the
+// candidates. A candidate whose exponent
 // is 16 or more (beyond 5.66 sd in one coordinate) contributes 0.
-// Statuses: invalid_argument (a null pointer, lambda < 0, a kind with no name).
-Status line_likelihood(const Pose& pose, const LineReading& reading, likelihood_q31* out) noexcept;
+// Statuses: invalid_argument (a null pointer, lambda < 0, a kind with no
+// name, parameters check_filter_params refuses).
+Status line_likelihood(const Pose& pose, const LineReading& reading, const FilterParams& params,
+                       likelihood_q31* out) noexcept;
 
 // The same for a landmark: where the reading puts the landmark seen from the
 // pose (the read distance along theta + bearing) against where it is, along

@@ -60,48 +60,31 @@ struct Exp2Table {
 };
 extern const Exp2Table kExp2Table;
 
-// The wall/line noise model, eq. 4.3.12-4.3.13, at lambda_j = 16 k mm, k =
-// 0..256 (kLineNoiseStepShift: 2^8 q4 units a step). Computed at compile time
-// in integers from the equations' exact decimal coefficients:
-//   sigma_lambda = (2 l^2 - 869 l + 196950) / 10^4 mm,
-//   sigma_zeta   = (7 l^2 + 7000 l + 33993000) / 10^7 deg  (l in mm).
+// The wall/line noise model's distance part, eq. 4.3.12, at lambda_j = 16 k
+// mm, k = 0..256 (kLineNoiseStepShift: 2^8 q4 units a step). Computed at
+// compile time in integers from the equation's exact decimal coefficients:
+//   sigma_lambda = (2 l^2 - 869 l + 196950) / 10^4 mm  (l in mm).
+// The angle part, eq. 4.3.13, is taken at the read lambda, once a reading
+// (localization.hpp, line_noise).
 constexpr int kLineNoiseStepShift = 8;
 constexpr int kLineNoiseSteps = 256;
 struct LineNoiseEntry {
   std::uint32_t inv_lambda_q30;  // 1 / (sqrt 2 sigma_lambda), per 1/16 mm, q30
-  std::uint32_t inv_zeta_q30;    // 1 / (sqrt 2 sigma_zeta), per 2^-20 turn, q30
-  std::uint32_t peak;            // 1 / (2 pi sigma_lambda sigma_zeta) in 1/(mm deg), times 2^31
+  // Over the interval from this entry to the next (the last: beyond it), the
+  // least |lambda - lambda_j| (1/16 mm) whose t is 4 or more whatever the
+  // interpolated sigma: ceil(2^32 / the interval's smaller inv_lambda_q30).
+  // The line kernel drops a candidate at it before it interpolates anything.
+  std::uint32_t reach_lambda_q4;
 };
-// The sigmas themselves at the same steps, exactly as the table's columns
-// were (the reset's draws need them; computed, not stored: 2 KB of code room):
-// round(16 sigma_lambda) in mm_q4 and round(sigma_zeta 2^32 / 360) in
-// binary angle units at lambda = 16 k mm, 0 <= k <= kLineNoiseSteps.
+// The sigmas themselves at the same steps (the reset's draws need them;
+// computed, not stored): round(16 sigma_lambda) in mm_q4 and round(sigma_zeta
+// 2^32 / 360) in binary angle units at lambda = 16 k mm, 0 <= k <= kLineNoiseSteps.
 std::int32_t line_sigma_lambda_q4(std::int32_t k) noexcept;
 std::uint32_t line_sigma_zeta_bam(std::int32_t k) noexcept;
 struct LineNoiseTable {
   LineNoiseEntry e[kLineNoiseSteps + 1];
 };
 extern const LineNoiseTable kLineNoise;
-// Over kLineNoise's interval k (from entry k to k + 1; the last: beyond it),
-// the least |lambda - lambda_j| (1/16 mm) and |zeta - zeta_j| (2^-20 turn)
-// whose t is 4 or more whatever the interpolated sigma: ceil(2^32 / the
-// interval's smaller 1 / (sqrt 2 sigma)). The line kernel drops a candidate
-// at either reach before it interpolates anything.
-struct LineReach {
-  std::uint32_t lambda_q4;
-  std::uint32_t zeta;
-};
-struct LineReachTable {
-  LineReach r[kLineNoiseSteps + 1];
-};
-extern const LineReachTable kLineReach;
-// weigh_line's direction window (line_kernel.hpp) rests on two facts that
-// tables.cpp asserts: from any point inside the field every line is less than
-// kInFieldLineSteps of kLineNoise's steps away (the farthest: 2828 mm, a corner's
-// line from the opposite corner), and over those steps kLineReach's zeta reach
-// is at most kWindowZetaReach, 67.5 deg in 2^-20 turn.
-constexpr int kInFieldLineSteps = 178;
-constexpr std::uint32_t kWindowZetaReach = 3u << 16;
 // The window's "strictly inside the walls" for the cut corners: |x| + |y|
 // below this (1/16 mm), one unit short of 2000 mm, keeps the rounded diagonal
 // projection strictly inside the corners' rho (tables.cpp asserts it).

@@ -83,13 +83,14 @@ int return_task(const SimulateOptions& o, const CLI::App& app) {
   e.options.line_gate_mm = o.line_gate_mm;
   e.options.model_kinds_known = o.kinds_known;
   e.options.filter.line_reset = o.line_reset;
-  // Within the options' ranges (1 .. 90 deg, (0, 1]), so the q16 values fit and pass check_filter_params.
+  // Within the options' ranges (1 .. 90 deg, (0, 1], 1 .. 4), so the q16 values fit and pass check_filter_params.
   if (o.landmark_bearing_sd_deg > 0) {
     (void)host::degrees_to_q16(o.landmark_bearing_sd_deg, &e.options.filter.landmark_bearing_sd_deg_q16);
   }
   if (o.landmark_distance_sd > 0) {
     e.options.filter.landmark_distance_sd = static_cast<uq16>(o.landmark_distance_sd * 65536 + 0.5);
   }
+  if (o.line_zeta_sd_scale > 0) e.options.filter.line_zeta_sd_scale = static_cast<uq16>(o.line_zeta_sd_scale * 65536 + 0.5);
   if (o.printed_stop_rule) e.options.stop_max_sd_mm = 0;
   e.options.fault = o.fault;
   e.runs = o.runs;
@@ -294,6 +295,11 @@ void add_return_options(CLI::App* app, SimulateOptions* o) {
                   "the filter's landmark distance sd as a share of the distance (default: the library's, 0.05)")
       ->type_name("SHARE")
       ->check(CLI::Range(0.0001, 1.0));
+  app->add_option("--line-zeta-sd-scale", o->line_zeta_sd_scale,
+                  "the filter's wall/line sigma_zeta as a multiple of eq. 4.3.13's (default: the library's, 1.8; "
+                  "1 is the thesis's)")
+      ->type_name("SCALE")
+      ->check(CLI::Range(1.0, 4.0));
 }
 
 }  // namespace

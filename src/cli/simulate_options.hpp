@@ -28,8 +28,9 @@ struct SimulateOptions {
   double line_gate_mm = 0;
   bool kinds_known = true, printed_stop_rule = false;
   ResetRule line_reset = kDefaultFilterParams.line_reset;
-  // The filter's landmark noise model (FilterParams); negative: the library's default.
-  double landmark_bearing_sd_deg = -1, landmark_distance_sd = -1;
+  // The filter's landmark noise model and its wall/line sigma_zeta scale
+  // (FilterParams); negative: the library's default.
+  double landmark_bearing_sd_deg = -1, landmark_distance_sd = -1, line_zeta_sd_scale = -1;
   // avoid-*, soak, faults
   double minutes = -1;  // -1: the task's default
   double window_minutes = 20;  // soak

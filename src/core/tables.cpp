@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "core/localization/likelihood_kernel.hpp"
 #include "core/localization/line_noise_model.hpp"
 #include "core/numerics/exp_kernel.hpp"
 #include "core/numerics/trig_kernel.hpp"
@@ -135,49 +136,33 @@ constexpr Exp2Table make_exp2_table() {
   return t;
 }
 
-// Eq. 4.3.12-4.3.13 (line_noise_model.hpp).
+// Eq. 4.3.12 (line_noise_model.hpp).
 using line_noise_model::sigma_lambda_e4;
-using line_noise_model::sigma_zeta_e7;
 constexpr std::int64_t div_round_u(std::int64_t num, std::int64_t den) { return (2 * num + den) / (2 * den); }
 
-constexpr std::int64_t kInvSqrt2Q30 = 759250125;  // 2^30 / sqrt 2, rounded
+constexpr std::int64_t kInvSqrt2 = likelihood::kInvSqrt2Q30;
 
 constexpr LineNoiseTable make_line_noise() {
   LineNoiseTable t{};
   for (int k = 0; k <= kLineNoiseSteps; ++k) {
-    const std::int64_t l = 16 * k;  // mm
-    const std::int64_t sl = sigma_lambda_e4(l), sz = sigma_zeta_e7(l);
-    LineNoiseEntry& e = t.e[k];
     // 2^30 / (sqrt 2 * 16 sl / 10^4): per 1/16 mm.
-    e.inv_lambda_q30 = static_cast<std::uint32_t>(div_round_u(kInvSqrt2Q30 * 10000, 16 * sl));
-    // 2^30 / (sqrt 2 * (sz / 10^7) * 2^20 / 360): per 2^-20 turn.
-    e.inv_zeta_q30 = static_cast<std::uint32_t>(div_round_u(kInvSqrt2Q30 * 3600000000, sz << 20));
-    // 2^31 / (2 pi (sl / 10^4) (sz / 10^7)), 2 pi ~ 710 / 113 (8.5e-8 relative), in two roundings.
-    const std::int64_t a = div_round_u((std::int64_t{1} << 31) * 10000 * 113, 710 * sl);
-    e.peak = static_cast<std::uint32_t>(div_round_u(a * 10000000, sz));
+    t.e[k].inv_lambda_q30 = static_cast<std::uint32_t>(div_round_u(kInvSqrt2 * 10000, 16 * sigma_lambda_e4(16 * k)));
+  }
+  for (int k = 0; k <= kLineNoiseSteps; ++k) {
+    const std::uint32_t a = t.e[k].inv_lambda_q30, b = t.e[k < kLineNoiseSteps ? k + 1 : k].inv_lambda_q30;
+    const std::uint64_t inv = a < b ? a : b;
+    t.e[k].reach_lambda_q4 = static_cast<std::uint32_t>(((std::uint64_t{1} << 32) + inv - 1) / inv);
   }
   return t;
 }
 
-// 1 / (2 pi 10.25 3.40): the densest reading (sigma_lambda's minimum near 217
-// mm) fits the likelihood format's documented 2^24.
-constexpr bool peaks_fit(const LineNoiseTable& t) {
-  for (const LineNoiseEntry& e : t.e) {
-    if (e.peak >= (1u << 24) || e.inv_lambda_q30 >= (1u << 23) || e.inv_zeta_q30 >= (1u << 17)) return false;
-  }
-  return true;
-}
-
 // likelihood::interpolate multiplies a step's difference by up to 255 in 32
-// bits: every step of the interpolated columns differs by less than 2^23.
-constexpr std::uint32_t step_of(std::uint32_t a, std::uint32_t b) { return a > b ? a - b : b - a; }
-constexpr bool line_noise_steps_small(const LineNoiseTable& t) {
-  for (int k = 0; k < kLineNoiseSteps; ++k) {
-    const LineNoiseEntry &a = t.e[k], &b = t.e[k + 1];
-    if (step_of(a.inv_lambda_q30, b.inv_lambda_q30) >= (1u << 23) || step_of(a.inv_zeta_q30, b.inv_zeta_q30) >= (1u << 23) ||
-        step_of(a.peak, b.peak) >= (1u << 23)) {
-      return false;
-    }
+// bits: every step differs by less than 2^23; and the peak (line_kernel)
+// multiplies an interpolated inverse below 2^23.
+constexpr bool line_noise_fits(const LineNoiseTable& t) {
+  for (int k = 0; k <= kLineNoiseSteps; ++k) {
+    const std::uint32_t a = t.e[k].inv_lambda_q30, b = t.e[k < kLineNoiseSteps ? k + 1 : k].inv_lambda_q30;
+    if (a >= (1u << 23) || (a > b ? a - b : b - a) >= (1u << 23)) return false;
   }
   return true;
 }
@@ -300,21 +285,7 @@ constexpr Exp2Table kExp2Table = make_exp2_table();
 static_assert(kExp2Table.v[0] == kQ30One, "2^0 = 1");
 
 constexpr LineNoiseTable kLineNoise = make_line_noise();
-static_assert(peaks_fit(kLineNoise), "likelihoods and inverse sigmas fit their formats");
-static_assert(line_noise_steps_small(kLineNoise), "kLineNoise interpolates in 32 bits");
-
-constexpr LineReachTable make_line_reach(const LineNoiseTable& t) {
-  LineReachTable r{};
-  for (int k = 0; k <= kLineNoiseSteps; ++k) {
-    const LineNoiseEntry &e = t.e[k], &next = t.e[k < kLineNoiseSteps ? k + 1 : k];
-    const std::uint64_t inv_lambda = e.inv_lambda_q30 < next.inv_lambda_q30 ? e.inv_lambda_q30 : next.inv_lambda_q30;
-    const std::uint64_t inv_zeta = e.inv_zeta_q30 < next.inv_zeta_q30 ? e.inv_zeta_q30 : next.inv_zeta_q30;
-    r.r[k].lambda_q4 = static_cast<std::uint32_t>(((std::uint64_t{1} << 32) + inv_lambda - 1) / inv_lambda);
-    r.r[k].zeta = static_cast<std::uint32_t>(((std::uint64_t{1} << 32) + inv_zeta - 1) / inv_zeta);
-  }
-  return r;
-}
-constexpr LineReachTable kLineReach = make_line_reach(kLineNoise);
+static_assert(line_noise_fits(kLineNoise), "kLineNoise interpolates in 32 bits, below 2^23");
 
 // draw_from_landmark draws on the half circle towards the field: every
 // landmark must stand beyond a touch line.
@@ -346,28 +317,6 @@ static_assert(kSrlLines.cos[0] == kQ30One && kSrlLines.sin[0] == 0 && kSrlLines.
                   kSrlLines.sin[3] == kSrlLines.cos[3] && kSrlLines.cos[2] == kSrlLines.cos[3],
               "kSrlDirections are 0, 90, -45 and 45 deg");
 
-// The direction window's two facts (tables.hpp). A line's distance is linear
-// on each side of it, so over the field (a convex octagon) it is largest at
-// a vertex; the diagonal projections' rounding adds at most 1/16 mm.
-constexpr bool lines_near_every_field_point(const SrlLines& t) {
-  for (const SrlLine& l : t.line) {
-    const std::int64_t c = t.cos[l.direction], s = t.sin[l.direction];
-    for (const auto& v : kFieldVerticesMm) {
-      const std::int64_t u = round_shift(v[1] * kMmOne * c - v[0] * kMmOne * s, kQ30Shift);
-      const std::int64_t d = (u > l.rho ? u - l.rho : l.rho - u) + 1;
-      if (d >= (std::int64_t{kInFieldLineSteps} << kLineNoiseStepShift)) return false;
-    }
-  }
-  return true;
-}
-static_assert(lines_near_every_field_point(kSrlLines), "no line is kInFieldLineSteps steps from the field");
-constexpr bool zeta_reach_within_window(const LineReachTable& r) {
-  for (int k = 0; k < kInFieldLineSteps; ++k) {
-    if (r.r[k].zeta > kWindowZetaReach) return false;
-  }
-  return true;
-}
-static_assert(zeta_reach_within_window(kLineReach), "the zeta reach inside the field is at most 67.5 deg");
 constexpr bool corner_sum_strictly_inside(const SrlLines& t) {
   const std::int64_t v = kWindowCornerSumQ4 - 1;  // the largest |x| + |y| the window takes
   for (const SrlLine& l : t.line) {

@@ -96,6 +96,7 @@ Json return_json(const ReturnExperiment& e, const std::vector<sim::ReturnRun>& r
               {"stop_rule", o.stop_max_sd_mm > 0 ? "guarded" : "printed"},
               {"landmark_bearing_sd_deg", num(o.filter.landmark_bearing_sd_deg_q16 / 65536.0)},
               {"landmark_distance_sd", num(o.filter.landmark_distance_sd / 65536.0)},
+              {"line_zeta_sd_scale", num(o.filter.line_zeta_sd_scale / 65536.0)},
               {"runs", std::move(list)},
               {"summary",
                {{"runs", n},

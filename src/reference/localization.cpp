@@ -115,13 +115,22 @@ CandidateD line_candidate(const PoseD& p, int j) {
   return CandidateD{lambda, deg(std::atan2(-xr, yr))};  // (4.3.10)
 }
 
-double line_likelihood(const PoseD& p, const LineReadingD& r, Cutoff cutoff) {
+namespace {
+double clamped(double lambda) { return std::clamp(lambda, 0.0, kLineNoiseLimit / kQ4); }
+double zeta_scale(const FilterParams& params) { return params.line_zeta_sd_scale / kQ16; }
+}  // namespace
+
+double line_likelihood(const PoseD& p, const LineReadingD& r, const FilterParams& params, Cutoff cutoff,
+                       ZetaNoiseAt zeta_at) {
   int first = 0, count = 0;
   candidates(r.kind, &first, &count);
+  const double scale = zeta_scale(params), zeta_sd_read = line_sigma(clamped(r.lambda)).zeta * scale;
   double sum = 0;
   for (int j = first; j < first + count; ++j) {
     const CandidateD c = line_candidate(p, j);
-    const LineSigmaD s = line_sigma(c.lambda_j);
+    // The core's table is clamped beyond 4096 mm too.
+    const LineSigmaD at_j = line_sigma(clamped(c.lambda_j));
+    const LineSigmaD s{at_j.lambda, zeta_at == ZetaNoiseAt::reading ? zeta_sd_read : at_j.zeta * scale};
     const double dl = r.lambda - c.lambda_j, dz = wrap_deg(r.zeta - c.zeta_j);
     const double e = dl * dl / (2 * s.lambda * s.lambda) + dz * dz / (2 * s.zeta * s.zeta);
     if (cutoff == Cutoff::exponent16 && e >= 16.0) continue;
@@ -130,11 +139,11 @@ double line_likelihood(const PoseD& p, const LineReadingD& r, Cutoff cutoff) {
   return sum / count;
 }
 
-double line_best(const LineReadingD& r) {
+double line_best(const LineReadingD& r, const FilterParams& params) {
   int first = 0, count = 0;
   candidates(r.kind, &first, &count);
-  const LineSigmaD s = line_sigma(r.lambda);
-  return 1.0 / (2 * kPi * s.lambda * s.zeta) / count;
+  const LineSigmaD s = line_sigma(clamped(r.lambda));
+  return 1.0 / (2 * kPi * s.lambda * s.zeta * zeta_scale(params)) / count;
 }
 
 namespace {

@@ -94,11 +94,11 @@ PoseD move_on_grid(const PoseD& pose, const OdometryD& noisy);
 
 // ------------------------------------------------------------------ weigh (sec. 4.3)
 
-// Eq. 4.3.12-4.3.13 at a predicted distance lambda_j (mm): sigma_lambda (mm), sigma_zeta (deg).
+// Eq. 4.3.12-4.3.13 at a distance (mm): sigma_lambda (mm), sigma_zeta (deg).
 struct LineSigmaD {
   double lambda, zeta;
 };
-LineSigmaD line_sigma(double lambda_j);
+LineSigmaD line_sigma(double lambda);
 
 // What the likelihoods leave out: nothing (the thesis's equations), or, as
 // the core documents, a candidate whose exponent is 16 or more (the filter
@@ -114,12 +114,21 @@ struct CandidateD {
 };
 CandidateD line_candidate(const PoseD& pose, int j);
 
+// Where eq. 4.3.13's sigma_zeta is evaluated: at the read lambda, as the
+// core does (localization.hpp, line_noise), or at each candidate's lambda_j,
+// as the thesis prints it (what the core's choice costs is measured against
+// it: docs/localization.md, "The angle noise at the read distance").
+// sigma_lambda is at lambda_j either way; both clamped to 4096 mm, as the core's.
+enum class ZetaNoiseAt { reading, candidate };
+
 // P(reading | pose), eq. 4.3.14 averaged over the reading's candidates
 // (4.3.16-4.3.18), zeta - zeta_j wrapped (spec NOTE); 1 / (mm deg).
-double line_likelihood(const PoseD& pose, const LineReadingD& reading, Cutoff cutoff = Cutoff::none);
+// sigma_zeta times params.line_zeta_sd_scale.
+double line_likelihood(const PoseD& pose, const LineReadingD& reading, const FilterParams& params,
+                       Cutoff cutoff = Cutoff::none, ZetaNoiseAt zeta_at = ZetaNoiseAt::reading);
 // The reading's best possible likelihood: the density at the peak of one
 // candidate at the read lambda, over the candidates' count (WeighResult::best).
-double line_best(const LineReadingD& reading);
+double line_best(const LineReadingD& reading, const FilterParams& params);
 
 // The landmark model (localization.hpp): with u the read direction theta +
 // b and v = kLandmarks[k] - pose, the read distance d against v.u with sigma_d
@@ -201,6 +210,7 @@ struct Filter {
   Rng rng;
   FilterParams params;
   int resets;
+  ZetaNoiseAt zeta_at = ZetaNoiseAt::reading;  // the wall/line likelihood's sigma_zeta
 };
 void init_uniform(std::uint32_t seed, const FilterParams& params, Filter* filter);
 void init_gaussian(std::uint32_t seed, const FilterParams& params, const PoseD& mean, double sd_mm, double sd_deg,

@@ -125,10 +125,10 @@ StepResultD srl_step(const Odometry& odometry, const std::vector<LineReadingD>& 
   predict(odometry, f);
   std::vector<double> l(kN);
   for (const LineReadingD& r : lines) {
-    for (std::size_t i = 0; i < kN; ++i) l[i] = line_likelihood(f->poses[i], r, Cutoff::exponent16);
+    for (std::size_t i = 0; i < kN; ++i) l[i] = line_likelihood(f->poses[i], r, f->params, Cutoff::exponent16, f->zeta_at);
     const WeighD w = update(l, f);
     const int attempts = f->params.draw_attempts;
-    replace_spread(samples_to_replace(w, line_best(r), f->params.line_reset, f->params),
+    replace_spread(samples_to_replace(w, line_best(r, f->params), f->params.line_reset, f->params),
                   [&](PoseD* p) { return draw_from_line(r, attempts, &f->rng, p); }, f, &result);
   }
   for (const LandmarkReadingD& r : landmarks) {

@@ -55,6 +55,7 @@ FilterParams params_from(fuzz::Input* in) {
   p.replace_below_ess = static_cast<uq16>(in->u32());
   p.translation_noise_min = in->i32();
   p.line_reset = static_cast<ResetRule>(in->u8());
+  p.line_zeta_sd_scale = static_cast<uq16>(in->u32());
   return p;
 }
 
@@ -255,7 +256,7 @@ void check_likelihood(fuzz::Input* in) {
   const Pose pose = pose_from(in);
   const LineReading r = line_from(in);
   likelihood_q31 l = 0xDEADBEEFu;
-  const Status s = line_likelihood(pose, r, &l);
+  const Status s = line_likelihood(pose, r, kDefaultFilterParams, &l);
   const bool named = (r.kind == LineKind::wall || r.kind == LineKind::line || r.kind == LineKind::unknown) &&
                      r.lambda >= 0;  // the documented refusals: a kind with no name, lambda < 0
   FUZZ_CHECK(s == (named ? Status::ok : Status::invalid_argument));
@@ -263,10 +264,10 @@ void check_likelihood(fuzz::Input* in) {
     FUZZ_CHECK(l == 0xDEADBEEFu);
     return;
   }
-  // The core takes eq. 4.3.12-4.3.13's sd at the predicted distance from
-  // a table that ends at 4096 mm (clamped beyond: localization.md): the
-  // bound holds where every candidate is nearer (a fuzz finding, from a
-  // pose 6.9 m off the field).
+  // The core takes eq. 4.3.12's sd at the predicted distance from a table
+  // that ends at 4096 mm (clamped beyond: localization.md; the reference
+  // clamps alike now): the bound was found to hold where every candidate is
+  // nearer (a fuzz finding, from a pose 6.9 m off the field), and is kept there.
   const ref::LineReadingD rd = ref::from_core(r);
   const ref::PoseD pd = ref::from_core(pose);
   bool within_table = true;
@@ -286,12 +287,12 @@ void check_likelihood(fuzz::Input* in) {
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
       const ref::PoseD q{pd.x + dx / 16.0, pd.y + dy / 16.0, pd.theta};
-      const double v = ref::line_likelihood(q, rd) * ref::kLikelihoodScale;
+      const double v = ref::line_likelihood(q, rd, kDefaultFilterParams) * ref::kLikelihoodScale;
       lo = v < lo ? v : lo;
       hi = v > hi ? v : hi;
     }
   }
-  const double best = ref::line_best(rd) * ref::kLikelihoodScale;
+  const double best = ref::line_best(rd, kDefaultFilterParams) * ref::kLikelihoodScale;
   const double slack = (inside_field(pose.x, pose.y) ? 2e-3 : 1e-2) * best + 2;
   FUZZ_CHECK(l >= lo - slack && l <= hi + slack);
 }

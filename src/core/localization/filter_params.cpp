@@ -23,6 +23,7 @@ constexpr FilterParams kDefaultFilterParams = {
     32768,             // replace_below_ess 0.5 (q16): re-place when fewer than 200 samples carry the weight
     2 * kMmOne,        // translation_noise_min: 2 mm
     ResetRule::never,  // line_reset: a wall/line reading re-places nothing (docs/experiments.md, "Line confusion")
+    117965,            // line_zeta_sd_scale 1.8 (q16): measured (docs/experiments.md, "The angle noise of the filter")
 };
 
 Status check_filter_params(const FilterParams& p) noexcept {
@@ -34,7 +35,8 @@ Status check_filter_params(const FilterParams& p) noexcept {
                   known_rule(p.reset) && known_rule(p.line_reset) &&
                   p.reset_threshold <= kQ16One && p.draw_attempts >= 1 && p.draw_attempts <= kMaxDrawAttempts &&
                   p.replace_below_ess > 0 && p.replace_below_ess <= kQ16One && p.translation_noise_min >= 0 &&
-                  p.translation_noise_min <= 100 * kMmOne;
+                  p.translation_noise_min <= 100 * kMmOne && p.line_zeta_sd_scale >= kQ16One &&
+                  p.line_zeta_sd_scale <= 4 * kQ16One;
   return ok ? Status::ok : Status::invalid_argument;
 }
 

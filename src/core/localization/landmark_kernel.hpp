@@ -16,7 +16,7 @@
 namespace turf {
 namespace landmark_kernel {
 
-constexpr std::uint32_t kInvSqrt2Q30 = 759250125u;  // 2^30 / sqrt 2
+using likelihood::kInvSqrt2Q30;
 
 struct LandmarkContext {
   mm_q4 x, y;                 // the landmark

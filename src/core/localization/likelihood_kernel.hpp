@@ -20,6 +20,7 @@ namespace likelihood {
 constexpr std::uint64_t kTLimitQ30 = std::uint64_t{4} << 30;  // t < 4
 constexpr std::uint32_t kELimitQ16 = 16u << 16;              // e < 16
 constexpr std::uint64_t kLog2eQ30 = 1549082005u;             // log2(e) * 2^30
+constexpr std::uint32_t kInvSqrt2Q30 = 759250125u;           // 2^30 / sqrt 2, rounded
 
 // exp(-e) in q30 for e in uq16 below 16: exp(-e) = 2^-y, y = e log2(e), from
 // kExp2Table (2^-k/256) interpolated linearly over 16 bits of y's fraction;
@@ -52,35 +53,54 @@ inline likelihood_q31 density(likelihood_q31 peak, std::uint32_t a_q16, std::uin
   return static_cast<likelihood_q31>((std::uint64_t{peak} * exp_neg(e)) >> 30);
 }
 
-// The entry of kLineNoise for a predicted distance lambda_j >= 0 (mm_q4),
-// interpolated linearly between the 16 mm steps (clamped beyond 4096 mm).
+// a + (b - a) f / 256, rounded down, for f < 256: kLineNoise between its
+// 16 mm steps, and the reset's sigmas (line_sigma_at).
 inline std::uint32_t interpolate(std::uint32_t a, std::uint32_t b, std::uint32_t f) noexcept {
-  // a + floor((b - a) f / 256): adjacent entries differ by less than 2^23
-  // (tables.cpp), so with f < 256 the product fits an int32.
+  // Adjacent steps differ by less than 2^23 (tables.cpp, line_sigma.cpp), so
+  // with f < 256 the product fits an int32.
   const auto step = static_cast<std::int32_t>(b - a);
   return a + static_cast<std::uint32_t>((step * static_cast<std::int32_t>(f)) >> 8);
 }
-// The table interval of lambda_j >= 0 and the position in it (f < 256), or
-// the clamped last entry (f = 0, both ends the same).
-struct NoiseSpan {
-  const LineNoiseEntry* a;
-  const LineNoiseEntry* b;
-  std::uint32_t f;
-};
-inline NoiseSpan noise_span(mm_q4 lambda_j) noexcept {
+// The kLineNoise entry of lambda_j >= 0's interval: reach_lambda_q4 is the
+// interval's; the clamped last entry beyond 4096 mm.
+inline const LineNoiseEntry& noise_entry(mm_q4 lambda_j) noexcept {
+  const std::uint32_t k = static_cast<std::uint32_t>(lambda_j) >> kLineNoiseStepShift;
+  return kLineNoise.e[k < kLineNoiseSteps ? k : kLineNoiseSteps];
+}
+// 1 / (sqrt 2 sigma_lambda) at lambda_j >= 0 (per 1/16 mm, q30), kLineNoise
+// interpolated linearly between its 16 mm steps (clamped beyond 4096 mm).
+inline std::uint32_t inv_lambda_at(mm_q4 lambda_j) noexcept {
   const auto l = static_cast<std::uint32_t>(lambda_j);
   const std::uint32_t k = l >> kLineNoiseStepShift;
-  if (k >= kLineNoiseSteps) return NoiseSpan{&kLineNoise.e[kLineNoiseSteps], &kLineNoise.e[kLineNoiseSteps], 0};
-  return NoiseSpan{&kLineNoise.e[k], &kLineNoise.e[k + 1], l & ((1u << kLineNoiseStepShift) - 1)};
+  if (k >= kLineNoiseSteps) return kLineNoise.e[kLineNoiseSteps].inv_lambda_q30;
+  return interpolate(kLineNoise.e[k].inv_lambda_q30, kLineNoise.e[k + 1].inv_lambda_q30,
+                     l & ((1u << kLineNoiseStepShift) - 1));
 }
-inline LineNoise line_noise_at(mm_q4 lambda_j) noexcept {
-  const NoiseSpan n = noise_span(lambda_j);
-  return LineNoise{interpolate(n.a->inv_lambda_q30, n.b->inv_lambda_q30, n.f),
-                   interpolate(n.a->inv_zeta_q30, n.b->inv_zeta_q30, n.f), interpolate(n.a->peak, n.b->peak, n.f)};
+
+// The angle part of the noise model (eq. 4.3.13) at a reading's lambda,
+// clamped to [0, kLineNoiseLimit], times zeta_sd_scale (clamped to [1, 4];
+// FilterParams::line_zeta_sd_scale) (line_noise.cpp): 1 / (sqrt 2 sigma_zeta)
+// per 2^-20 turn in q30 (< 2^17), the least |zeta - zeta_j| whose t is 4
+// (ceil(2^32 / it)), and the factor that makes a candidate's 1 / (sqrt 2
+// sigma_lambda) its peak 1 / (2 pi sigma_lambda sigma_zeta): 32 sqrt 2 / (2
+// pi sigma_zeta) in q24 (< 2^26).
+struct ZetaNoise {
+  std::uint32_t inv_zeta_q30;
+  std::uint32_t reach_zeta;
+  std::uint32_t peak_factor_q24;
+};
+ZetaNoise zeta_noise_at(mm_q4 lambda, uq16 zeta_sd_scale) noexcept;
+
+// The peak of eq. 4.3.14 (likelihood_q31, < 2^24) from a candidate's
+// interpolated 1 / (sqrt 2 sigma_lambda) (< 2^23) and the reading's factor.
+inline likelihood_q31 peak_of(std::uint32_t inv_lambda_q30, const ZetaNoise& z) noexcept {
+  return static_cast<likelihood_q31>((std::uint64_t{inv_lambda_q30} * z.peak_factor_q24 + (1u << 23)) >> 24);
 }
 
 // sigma_lambda (mm_q4) and sigma_zeta (binary angle units) at a distance,
-// interpolated as line_noise_at: the noise drawn into samples from a reading.
+// interpolated between the 16 mm steps of line_sigma_lambda_q4 and
+// line_sigma_zeta_bam (clamped beyond 4096 mm): the noise drawn into samples
+// from a reading.
 struct LineSigma {
   std::int32_t lambda_q4;
   std::uint32_t zeta_bam;

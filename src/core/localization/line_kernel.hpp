@@ -6,9 +6,11 @@
 // distance s = rho_j - u_p(pose) gives lambda_j = |s| (eq. 4.3.9) and the
 // foot of the perpendicular in the field's direction kappa +- 90 deg (+ where
 // s >= 0: the thesis's "r > 0" for lambda = 0), so zeta_j = that direction -
-// theta (eq. 4.3.10 without its atan2: the same angle). Only the candidates
-// within their distance's reaches (where the sigmas can make the exponent
-// < 16) go on to the Gaussian.
+// theta (eq. 4.3.10 without its atan2: the same angle). sigma_lambda is the
+// candidate's (eq. 4.3.12 at lambda_j, kLineNoise), sigma_zeta the reading's
+// (eq. 4.3.13 at the read lambda, once a reading: docs/localization.md, "The
+// angle noise at the read distance"). Only the candidates within the reaches
+// (where the exponent can be below 16) go on to the Gaussian.
 #ifndef TURF_CORE_LINE_KERNEL_HPP
 #define TURF_CORE_LINE_KERNEL_HPP
 
@@ -30,7 +32,8 @@ struct LineContext {
   std::uint32_t mixture_q32;    // floor(2^32 / count)
   mm_q4 lambda;
   Angle zeta;
-  likelihood_q31 best;          // peak(lambda) / count
+  likelihood::ZetaNoise zeta_noise;  // eq. 4.3.13 at lambda, times FilterParams::line_zeta_sd_scale
+  likelihood_q31 best;          // the peak at lambda_j = lambda, / count
 };
 
 inline bool candidates(LineKind kind, std::int32_t* first, std::int32_t* count) noexcept {
@@ -48,14 +51,15 @@ inline bool valid(const LineReading& r) noexcept {
   return r.lambda >= 0 && candidates(r.kind, &first, &count);
 }
 
-// false for an invalid reading.
-inline bool make_context(const LineReading& r, LineContext* c) noexcept {
+// false for an invalid reading; the scale as check_filter_params allows it.
+inline bool make_context(const LineReading& r, uq16 zeta_sd_scale, LineContext* c) noexcept {
   if (r.lambda < 0 || !candidates(r.kind, &c->first, &c->count)) return false;
   c->mixture_q32 = static_cast<std::uint32_t>((std::uint64_t{1} << 32) / static_cast<std::uint32_t>(c->count));
   c->lambda = r.lambda;
   c->zeta = r.zeta;
-  c->best = static_cast<likelihood_q31>(
-      (std::uint64_t{likelihood::line_noise_at(r.lambda).peak} * c->mixture_q32) >> 32);
+  c->zeta_noise = likelihood::zeta_noise_at(r.lambda, zeta_sd_scale);
+  const likelihood_q31 peak = likelihood::peak_of(likelihood::inv_lambda_at(r.lambda), c->zeta_noise);
+  c->best = static_cast<likelihood_q31>((std::uint64_t{peak} * c->mixture_q32) >> 32);
   return true;
 }
 
@@ -72,8 +76,8 @@ inline mm_q4 project(std::int32_t direction, mm_q4 x, mm_q4 y) noexcept {
 
 // A candidate `line` at signed distance s = rho_j - u_p from a pose whose
 // zeta + theta is `zeta_plus_theta`: false (the density is 0) when it lies
-// beyond its table interval's reaches (kLineReach), else what pair_gaussian
-// needs. The cheap test every pair takes.
+// beyond the reaches (its lambda_j interval's, kLineNoise; the reading's for
+// zeta), else what pair_gaussian needs. The cheap test every pair takes.
 struct PairTerms {
   mm_q4 lambda_j;
   std::uint32_t dlambda;  // |lambda - lambda_j|, 1/16 mm
@@ -82,28 +86,22 @@ struct PairTerms {
 inline bool within_reach(const LineContext& c, const SrlLine& line, mm_q4 s, Angle zeta_plus_theta,
                          PairTerms* t) noexcept {
   t->lambda_j = s < 0 ? -s : s;  // |s| < 2^22
-  const std::uint32_t k = static_cast<std::uint32_t>(t->lambda_j) >> kLineNoiseStepShift;
-  const LineReach& reach = kLineReach.r[k < kLineNoiseSteps ? k : kLineNoiseSteps];
   t->dlambda = abs_u32(c.lambda - t->lambda_j);
-  if (t->dlambda >= reach.lambda_q4) return false;
+  if (t->dlambda >= likelihood::noise_entry(t->lambda_j).reach_lambda_q4) return false;
   const Angle foot = s >= 0 ? line.foot_if_below : line.foot_if_above;
   t->dzeta = abs_u32((zeta_plus_theta - foot).signed_bam() >> 12);
-  return t->dzeta < reach.zeta;
+  return t->dzeta < c.zeta_noise.reach_zeta;
 }
 
-// The density (eq. 4.3.14, likelihood_q31 < 2^24) of a pair within reach;
-// the Gaussian's factors are interpolated only as far as the pair needs them:
-// sigma_lambda's first, sigma_zeta's once t_lambda < 4, the peak once the
-// exponent is below 16.
-inline std::uint32_t pair_gaussian(PairTerms t) noexcept {
-  const likelihood::NoiseSpan n = likelihood::noise_span(t.lambda_j);
+// The density (eq. 4.3.14, likelihood_q31 < 2^24) of a pair within reach:
+// t_zeta first (the reading's factor), then sigma_lambda interpolated at
+// lambda_j for t_lambda and the peak.
+inline std::uint32_t pair_gaussian(const LineContext& c, PairTerms t) noexcept {
   std::uint32_t a = 0, b = 0;
-  if (!likelihood::t_squared(t.dlambda, likelihood::interpolate(n.a->inv_lambda_q30, n.b->inv_lambda_q30, n.f), &a) ||
-      !likelihood::t_squared(t.dzeta, likelihood::interpolate(n.a->inv_zeta_q30, n.b->inv_zeta_q30, n.f), &b) ||
-      a + b >= likelihood::kELimitQ16) {
-    return 0;
-  }
-  return likelihood::density(likelihood::interpolate(n.a->peak, n.b->peak, n.f), a, b);
+  if (!likelihood::t_squared(t.dzeta, c.zeta_noise.inv_zeta_q30, &b)) return 0;
+  const std::uint32_t inv_lambda = likelihood::inv_lambda_at(t.lambda_j);
+  if (!likelihood::t_squared(t.dlambda, inv_lambda, &a)) return 0;
+  return likelihood::density(likelihood::peak_of(inv_lambda, c.zeta_noise), a, b);
 }
 
 // The mixture's 1 / count (eq. 4.3.16-4.3.18) of a sum of densities (< 11 * 2^24).
@@ -117,7 +115,7 @@ inline std::uint32_t density_of(const LineContext& c, const SrlLine& line, mm_q4
                                 Angle zeta_plus_theta) noexcept {
   PairTerms t{};
   const mm_q4 s = line.rho - project(line.direction, x, y);
-  return within_reach(c, line, s, zeta_plus_theta, &t) ? pair_gaussian(t) : 0;
+  return within_reach(c, line, s, zeta_plus_theta, &t) ? pair_gaussian(c, t) : 0;
 }
 
 // P(reading | pose) as a likelihood_q31, over every candidate.
@@ -132,18 +130,19 @@ inline likelihood_q31 likelihood_of(const LineContext& c, const Pose& pose) noex
 //
 // zeta + theta of a sample lies within 22.5 deg of one of the eight multiples
 // of 45 deg, its foot class; a candidate's foot (eq. 4.3.10: foot_if_below
-// where s >= 0, else foot_if_above) is a multiple of 45 deg too. A foot two
-// classes or more from the sample's is 67.5 deg or more from its zeta +
-// theta; and from a sample inside the field no line is kInFieldLineSteps
-// 16-mm steps away or more, where the zeta reach is still at most 67.5 deg
-// (tables.hpp; tables.cpp asserts both): such a candidate is beyond reach.
+// where s >= 0, else foot_if_above) is a multiple of 45 deg too. A foot k
+// classes from the sample's is (2k - 1) 22.5 deg or more from its zeta +
+// theta: beyond the reading's zeta reach once (2k - 1) 22.5 deg is at least
+// the reach (window_half_width).
 //
 // Strictly inside the walls (not on one) the sign of s is the same for every
 // wall wherever the sample is, and for each painted line and goal line (all
 // at a fixed x) the same within each of the four zones between them. So a
 // sample strictly inside needs only its window: the candidates whose foot,
-// from its zone, is within one class of its own (at most 7 of the 11, one to
-// three of the 8 walls), and gets the same bits as from all of them.
+// from its zone, is within the half width of its own class (with the default
+// scale one class for readings below 1,705 mm: at most 7 of the 11, one to
+// three of the 8 walls; two below 2,850 mm), and gets the same bits as from
+// all of them.
 constexpr int kFootClasses = 8;
 constexpr int kFootClassShift = 29;  // 45 deg = 2^29 binary angle units
 constexpr int kFieldZones = 4;       // x in [-1400, -950), [-950, 0), [0, 950), [950, 1400)
@@ -177,25 +176,42 @@ inline int zone_foot_class(const SrlLine& line, int zone) noexcept {
 // sample strictly inside the walls, kAllRow (all of them) for any other.
 constexpr int kAllRow = kFieldZones * kFootClasses;
 struct CandidateWindows {
+  bool windowed;  // the rows hold fewer than every class (else every sample takes kAllRow)
   std::uint8_t count[kAllRow + 1];
   std::uint8_t line[kAllRow + 1][kFieldLineCount];
 };
 inline void add_to_window(CandidateWindows* w, int row, int j) noexcept {
   w->line[row][w->count[row]++] = static_cast<std::uint8_t>(j);
 }
+// How many classes on each side of a sample's a candidate's foot can be and
+// still be within the reading's zeta reach: a foot k classes away is at
+// least (2k - 1) * 22.5 deg ((2k - 1) 2^16 in 2^-20 turn) from zeta + theta.
+// kWindowAll when the window would hold every class.
+constexpr int kWindowAll = kFootClasses / 2;
+inline int window_half_width(const LineContext& c) noexcept {
+  int k = 0;
+  while (k < kWindowAll && static_cast<std::uint32_t>(2 * k + 1) << 16 < c.zeta_noise.reach_zeta) ++k;
+  return k;
+}
 inline void make_windows(const LineContext& c, CandidateWindows* w) noexcept {
+  const int half_width = window_half_width(c);
+  w->windowed = half_width < kWindowAll;
   for (int row = 0; row <= kAllRow; ++row) w->count[row] = 0;
   for (int j = c.first; j < c.first + c.count; ++j) {
     add_to_window(w, kAllRow, j);
+    if (!w->windowed) continue;
     for (int zone = 0; zone < kFieldZones; ++zone) {
       const int foot = zone_foot_class(kSrlLines.line[j], zone);
-      for (int d = -1; d <= 1; ++d) add_to_window(w, zone * kFootClasses + ((foot + d) & (kFootClasses - 1)), j);
+      for (int d = -half_width; d <= half_width; ++d) {
+        add_to_window(w, zone * kFootClasses + ((foot + d) & (kFootClasses - 1)), j);
+      }
     }
   }
 }
 // The row of a sample at (x, y) within kPoseLimit with zeta + theta `zeta_plus_theta`.
-inline int window_row(mm_q4 x, mm_q4 y, Angle zeta_plus_theta) noexcept {
-  return strictly_inside_walls(x, y) ? field_zone(x) * kFootClasses + foot_class(zeta_plus_theta) : kAllRow;
+inline int window_row(const CandidateWindows& w, mm_q4 x, mm_q4 y, Angle zeta_plus_theta) noexcept {
+  const bool windowed = w.windowed && strictly_inside_walls(x, y);
+  return windowed ? field_zone(x) * kFootClasses + foot_class(zeta_plus_theta) : kAllRow;
 }
 
 }  // namespace line_kernel

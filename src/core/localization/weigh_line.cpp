@@ -17,7 +17,9 @@ namespace turf {
 Status weigh_line(const LineReading& reading, ParticleFilter* filter, FilterWorkspace* workspace,
                   WeighResult* result) noexcept {
   line_kernel::LineContext c{};
-  if (filter == nullptr || workspace == nullptr || result == nullptr || !line_kernel::make_context(reading, &c)) {
+  if (filter == nullptr || workspace == nullptr || result == nullptr ||
+      check_filter_params(filter->params) != Status::ok ||
+      !line_kernel::make_context(reading, filter->params.line_zeta_sd_scale, &c)) {
     return Status::invalid_argument;
   }
   line_kernel::CandidateWindows windows;  // every entry read is written first: no clear
@@ -26,7 +28,7 @@ Status weigh_line(const LineReading& reading, ParticleFilter* filter, FilterWork
     const Pose& pose = filter->particles[i].pose;
     const mm_q4 x = clamp_to_pose_limit(pose.x), y = clamp_to_pose_limit(pose.y);  // read at the limit
     const Angle zeta_plus_theta = c.zeta + pose.theta;
-    const int row = line_kernel::window_row(x, y, zeta_plus_theta);
+    const int row = line_kernel::window_row(windows, x, y, zeta_plus_theta);
     std::uint32_t sum = 0;
     for (int k = 0; k < windows.count[row]; ++k) {
       sum += line_kernel::density_of(c, kSrlLines.line[windows.line[row][k]], x, y, zeta_plus_theta);
