@@ -278,10 +278,10 @@ LineNoise line_noise(mm_q4 lambda_j, mm_q4 lambda, uq16 zeta_sd_scale) noexcept;
 // P(reading | pose) by eq. 4.3.7-4.3.18: for each candidate line j of the
 // reading's kind, lambda_j (the distance from the pose to line j) and zeta_j
 // (the direction of its foot of perpendicular, counter-clockwise from the
-// forward axis), p_j of eq. 4.3.14 with line_noise(lambda_j, lambda) and
-// zeta - zeta_j wrapped to (-180, 180] (the spec NOTE), averaged over the
-// candidates. A candidate whose exponent
-// is 16 or more (beyond 5.66 sd in one coordinate) contributes 0.
+// forward axis), p_j of eq. 4.3.14 with line_noise(lambda_j, lambda,
+// params.line_zeta_sd_scale) and zeta - zeta_j wrapped to (-180, 180] (the
+// spec NOTE), averaged over the candidates. A candidate whose exponent is 16
+// or more (beyond 5.66 sd in one coordinate) contributes 0.
 // Statuses: invalid_argument (a null pointer, lambda < 0, a kind with no
 // name, parameters check_filter_params refuses).
 Status line_likelihood(const Pose& pose, const LineReading& reading, const FilterParams& params,
