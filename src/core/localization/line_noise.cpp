@@ -16,18 +16,6 @@ namespace {
 
 constexpr std::uint64_t kInvSqrt2 = kInvSqrt2Q30;  // in 64 bits for the products below
 
-// floor(num / den) and round(num / den), ties up; the callers' quotients fit 32 bits.
-std::uint32_t div_floor_32(std::uint64_t num, std::uint32_t den, std::uint32_t* rem) noexcept {
-  std::uint32_t q = 0;
-  (void)udiv64_32(num, den, &q, rem);
-  return q;
-}
-std::uint32_t div_round_32(std::uint64_t num, std::uint32_t den) noexcept {
-  std::uint32_t r = 0;
-  const std::uint32_t q = div_floor_32(num, den, &r);
-  return q + (2 * std::uint64_t{r} >= den ? 1u : 0u);
-}
-
 // 2^30 / sqrt 2 * 113 * 10^7 / 710, truncated (relative error 1e-15): the
 // peak factor's numerator (2 pi ~ 710 / 113, 8.5e-8 relative).
 constexpr std::uint64_t kPeakFactorNumerator = kInvSqrt2 * 113 * 10000000 / 710;
@@ -46,13 +34,18 @@ ZetaNoise zeta_noise_at(mm_q4 lambda, uq16 zeta_sd_scale) noexcept {
   // 2) * 3515625 / (sz * 2^10) (3.6e9 = 3515625 * 2^10), rounded: floor(q /
   // 2^10 + 1/2) of the quotient q by sz alone is the same (its fraction
   // cannot carry). Below 2^17 (sz at least eq. 4.3.13's).
-  z.inv_zeta_q30 = (div_floor_32(kInvSqrt2 * 3515625, sz, nullptr) + 512) >> 10;
-  z.reach_zeta = div_floor_32((std::uint64_t{1} << 32) + z.inv_zeta_q30 - 1, z.inv_zeta_q30, nullptr);
+  // Every quotient below fits 32 bits (udiv64_32, div64_round: no status to see).
+  std::uint32_t q = 0;
+  (void)udiv64_32(kInvSqrt2 * 3515625, sz, &q, nullptr);
+  z.inv_zeta_q30 = (q + 512) >> 10;
+  (void)udiv64_32((std::uint64_t{1} << 32) + z.inv_zeta_q30 - 1, z.inv_zeta_q30, &z.reach_zeta, nullptr);
   // peak = 2^31 / (2 pi sigma_lambda sigma_zeta) = inv_lambda * 32 sqrt 2 /
   // (2 pi sigma_zeta) (inv_lambda = 2^30 / (16 sqrt 2 sigma_lambda)), and
   // 2^24 * 32 sqrt 2 = 2^30 / sqrt 2: the factor in q24 is (2^30 / sqrt 2) *
   // 113 / (710 sigma_zeta), below 2^26: the peak below 2^24 as at the scale 1.
-  z.peak_factor_q24 = div_round_32(kPeakFactorNumerator, sz);
+  std::int32_t factor = 0;  // round(), ties up: sz < 2^30 fits the divisor
+  (void)div64_round(static_cast<std::int64_t>(kPeakFactorNumerator), static_cast<std::int32_t>(sz), &factor);
+  z.peak_factor_q24 = static_cast<std::uint32_t>(factor);
   return z;
 }
 
