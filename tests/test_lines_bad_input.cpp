@@ -71,12 +71,44 @@ TEST(Lines, EveryPixelAnEdgeFillsThePointsAndCountsTheRest) {
   const CameraTransform& t = cam.transform;
   auto w = std::make_unique<LineWorkspace>();
   LineResult r{};
+  std::memset(&r, 0x5A, sizeof r);
   ASSERT_EQ(extract_lines(*f, t, model, kDefaultLineParams, w.get(), &r), Status::ok);
   EXPECT_EQ(r.edge_points, kMaxEdgePoints);
   EXPECT_EQ(r.edge_points + r.edge_points_dropped, 43 * kImageHeight);
-  // Every point is in its own pixel and polarity, so no cell exceeds the bound.
-  for (int p = 0; p < kPolarities; ++p) EXPECT_LE(r.peaks[p].votes, kHoughMaxCellVotes);
-  EXPECT_LE(r.count, 2);
+  // Too many to be a field scene's edges: not measured (lines.hpp).
+  EXPECT_EQ(r.count, 0);
+  EXPECT_FALSE(r.painted.paired);
+  for (int p = 0; p < kPolarities; ++p) EXPECT_EQ(r.peaks[p].votes, 0);
+  // The Hough over the kept points: every point is in its own pixel and
+  // polarity, so no cell exceeds the bound.
+  HoughPeak peaks[kPolarities];
+  ASSERT_EQ(hough_transform(w->points, &w->hough, peaks), Status::ok);
+  for (int p = 0; p < kPolarities; ++p) {
+    EXPECT_GT(peaks[p].votes, 0);
+    EXPECT_LE(peaks[p].votes, kHoughMaxCellVotes);
+  }
+}
+
+// A frame of noise (every byte uniform at random, the faults' noise-frame):
+// more edge points than any field scene (292 over the corpus), so the step
+// measures nothing from it; before the rule, both polarities gave a usable
+// painted line 200-360 mm away.
+TEST(Lines, AFrameOfNoiseIsNotMeasured) {
+  const Camera cam = camera(-20, kThesisPostures[1].legs);
+  auto f = carpet();
+  auto w = std::make_unique<LineWorkspace>();
+  std::uint32_t state = 777;
+  for (int frame = 0; frame < 20; ++frame) {
+    auto* bytes = reinterpret_cast<std::uint8_t*>(f.get());
+    for (std::size_t i = 0; i < sizeof(Frame); ++i) {
+      state = state * 1664525u + 1013904223u;
+      bytes[i] = static_cast<std::uint8_t>(state >> 24);
+    }
+    LineResult r{};
+    ASSERT_EQ(extract_lines(*f, cam.transform, cam.model, kDefaultLineParams, w.get(), &r), Status::ok);
+    EXPECT_GT(r.edge_points_dropped, 300) << frame;
+    EXPECT_EQ(r.count, 0) << frame;
+  }
 }
 
 // Garbage frames (random luminance and C bytes, at several densities of dark

@@ -134,6 +134,27 @@ TEST(Robots, StickersCloserThanTheGapAreOneRobotAndTheLargestTwoCount) {
   EXPECT_EQ(b.runs_dropped, 0);
 }
 
+// A team with more sticker runs than kMaxStickerRuns gives no blob (its
+// first runs would be the image's top only), the other team's stand: red
+// stripes 3 px wide every 5 px over rows 0..29 (18 stripes x 30 rows = 540
+// runs after the median, 284 beyond the 256 kept) and a blue patch below.
+TEST(Robots, ATeamWithTooManyRunsGivesNoBlob) {
+  auto f = carpet();
+  for (int x = 0; x < kImageWidth; x += 5) fill(f.get(), x, 0, x + 2 < kImageWidth ? x + 2 : kImageWidth - 1, 29, kCdtRed);
+  fill(f.get(), 40, 40, 47, 47, kCdtDarkBlue);
+  const StickerBlobs b = blobs_of(*f);
+  EXPECT_EQ(b.runs_dropped, 540 - kMaxStickerRuns);
+  ASSERT_EQ(b.count, 1);
+  EXPECT_EQ(b.blobs[0].team, Team::blue);
+  // Over rows 0..13 (252 runs) every run is kept: one red robot.
+  auto g = carpet();
+  for (int x = 0; x < kImageWidth; x += 5) fill(g.get(), x, 0, x + 2 < kImageWidth ? x + 2 : kImageWidth - 1, 13, kCdtRed);
+  const StickerBlobs c = blobs_of(*g);
+  EXPECT_EQ(c.runs_dropped, 0);
+  ASSERT_EQ(c.count, 1);
+  EXPECT_EQ(c.blobs[0].team, Team::red);
+}
+
 // A robot standing on the carpet, seen level: a grey body (rows 10..20,
 // columns 36..51) with a red sticker (rows 12..16, 40..47), two legs (columns
 // 38..40 and 47..49) down to row 30.
@@ -285,7 +306,8 @@ TEST(Robots, BadInputGivesValidResultsOrStatuses) {
     }
   }
   ASSERT_EQ(extract_robots(*f, t, model, kDefaultFootRule, ws.get(), r.get()), Status::ok);
-  EXPECT_LE(r->count, kMaxRobots);
+  EXPECT_GT(r->runs_dropped, 0);  // more runs than any field scene: no robot (robots.hpp)
+  EXPECT_EQ(r->count, 0);
   for (int k = 0; k < r->count; ++k) {
     EXPECT_TRUE(r->blobs[k].pixels >= kMinStickerPixels && r->blobs[k].centre_x >= 0 &&
                 r->blobs[k].centre_x <= 87 * 256 && r->blobs[k].centre_y <= 59 * 256);

@@ -390,6 +390,11 @@ struct LineWorkspace {
 // The whole wall/line step of one frame: every stage above in order.
 // Statuses: invalid_argument (null pointers, bad parameters; *out untouched).
 // An unusable observation is not a failure: see observations[i].status.
+// A frame whose carpet edge gives more than kMaxEdgePoints edge points is
+// not measured (edge_points_dropped > 0, no peak, no segment): a field scene
+// gives a few hundred at most (292 over the corpus), and the Hough over the
+// first kMaxEdgePoints, in raster order, would see only the image's top. A
+// frame of noise gives about 1,650 (docs/lines.md, "Too many edge points").
 Status extract_lines(const Frame& frame, const CameraTransform& transform, const CameraModel& camera,
                      const LineParams& params, LineWorkspace* workspace, LineResult* out) noexcept;
 

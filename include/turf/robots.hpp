@@ -53,6 +53,9 @@ constexpr int kStickerGapPx = 5;
 // A blob of fewer pixels is noise, not a robot.
 constexpr int kMinStickerPixels = 4;
 // Runs of sticker pixels a team may have in one frame (scratch capacity).
+// A team with more gives no blob: its first kMaxStickerRuns runs, in raster
+// order, would be the image's top only; a field scene has at most 85 (the
+// corpus), a frame of noise 630 or more (docs/robots.md, "Too many runs").
 constexpr int kMaxStickerRuns = 256;
 
 // One robot's stickers: the centre by the thesis's rule (sec. 2.4.3): the
@@ -67,7 +70,7 @@ struct StickerBlob {
 
 struct StickerBlobs {
   std::int32_t count;          // blobs[0 .. count): red ones first, then blue, each largest first
-  std::int32_t runs_dropped;   // sticker runs beyond kMaxStickerRuns (not grouped)
+  std::int32_t runs_dropped;   // sticker runs beyond kMaxStickerRuns, both teams (that team gave no blob)
   StickerBlob blobs[kTeams * kMaxRobotsPerTeam];
 };
 

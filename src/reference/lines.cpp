@@ -368,6 +368,11 @@ LinesD extract_lines(const Frame& frame, const Transform& transform, const Camer
                      const LineParams& params, Flavour flavour) {
   LinesD out;
   out.points = edge_points(frame, params, flavour);
+  if (out.points.size() > static_cast<std::size_t>(kMaxEdgePoints)) {  // not measured (lines.hpp)
+    for (HoughPeak& p : out.hough.peaks) p = HoughPeak{0, 0, 0};
+    out.painted = pair_edges(out.segments, out.observations);
+    return out;
+  }
   out.hough = params.hough == HoughRule::windowed ? hough_windowed(frame, out.points, flavour).hough
                                                   : hough(out.points, flavour);
   for (int p = 0; p < kPolarities; ++p) {

@@ -48,6 +48,12 @@ std::vector<BlobD> find_stickers(const Planes& planes) {
     const auto on = [&](int x, int y) {
       return (planes[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] & bits[team]) != 0;
     };
+    // More runs (a row's stretches of the team's pixels) than the core holds: no blob (robots.hpp).
+    int runs = 0;
+    for (int y = 0; y < kImageHeight; ++y) {
+      for (int x = 0; x < kImageWidth; ++x) runs += on(x, y) && (x == 0 || !on(x - 1, y)) ? 1 : 0;
+    }
+    if (runs > kMaxStickerRuns) continue;
     // Flood fill: sticker pixels within kStickerGapPx (Chebyshev) are one robot.
     std::vector<int> label(kImageWidth * kImageHeight, -1);
     struct Group {

@@ -6,7 +6,8 @@
 // documented ranges (counts, polarity order, kinds, observation statuses,
 // endpoints inside the image, lambda >= 0 and within max_range, a usable
 // segment at least min_length long, the kind the rule's counts give, a
-// painted pair only of two such line edges); the edge points, the two peaks,
+// painted pair only of two such line edges; nothing measured from a frame
+// with more than kMaxEdgePoints edge points); the edge points, the two peaks,
 // every segment's decisions and every observation's status equal the
 // reference's (degenerate_segment and too_short: except where the segment's
 // length on the field is within its endpoints' error of the limit; the band
@@ -77,6 +78,8 @@ bool kind_follows_counts(const LineSegment& g, const LineObservation& o, const L
 void check_ranges(const LineResult& r, const LineParams& params) {
   FUZZ_CHECK(r.edge_points >= 0 && r.edge_points <= kMaxEdgePoints && r.edge_points_dropped >= 0);
   FUZZ_CHECK(r.count >= 0 && r.count <= kMaxLineSegments);
+  // Too many edge points: not measured (lines.hpp).
+  if (r.edge_points_dropped > 0) FUZZ_CHECK(r.count == 0 && r.peaks[0].votes == 0 && r.peaks[1].votes == 0 && !r.painted.paired);
   for (int k = 0; k < r.count; ++k) {
     const LineSegment& g = r.segments[k];
     const LineObservation& o = r.observations[k];

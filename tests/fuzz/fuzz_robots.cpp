@@ -5,9 +5,9 @@
 // Properties: a foot rule with no name gives invalid_argument and an
 // untouched result; otherwise ok, with counts within their caps (red ones
 // first, at most kMaxRobotsPerTeam a team), statuses from the documented
-// set, a search only where the image tilt is ok; the filtered planes, and
-// where no sticker run was dropped the blobs, searches and foot decisions,
-// equal the reference's, and every field position is within 0.5 mm of it
+// set, a search only where the image tilt is ok; the filtered planes, the
+// blobs (none of a team with more than kMaxStickerRuns runs), searches and
+// foot decisions equal the reference's, and every field position is within 0.5 mm of it
 // plus ground_point_far_error_mm (the error that grows with the distance).
 #include <cmath>
 #include <cstdint>
@@ -69,7 +69,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       FUZZ_CHECK(g_workspace.planes.c[y][x] == planes[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)]);
     }
   }
-  if (r.runs_dropped > 0) return 0;  // the core grouped fewer runs than the reference: not comparable
   const std::vector<ref::BlobD> blobs = ref::find_stickers(ref::from_core(g_workspace.planes));
   FUZZ_CHECK(static_cast<int>(blobs.size()) == r.count);
   Angle phi{0};

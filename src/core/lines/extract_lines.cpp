@@ -16,6 +16,13 @@ Status extract_lines(const Frame& frame, const CameraTransform& transform, const
   if (s != Status::ok) return s;
   s = extract_edge_points(frame, w.field, params, &w.edge_scratch, &w.points);
   if (s != Status::ok) return s;
+  out->edge_points = w.points.count;
+  out->edge_points_dropped = w.points.dropped;
+  if (w.points.dropped > 0) {  // too many to be a field scene's edges (lines.hpp): not measured
+    for (HoughPeak& p : out->peaks) p = HoughPeak{0, 0, 0};
+    out->count = 0;
+    return pair_edges(*out, &out->painted);
+  }
   HoughPeak peaks[kPolarities];
   s = params.hough == HoughRule::windowed ? hough_transform_windowed(frame, w.points, &w.hough, peaks)
                                           : hough_transform(w.points, &w.hough, peaks);
@@ -35,8 +42,6 @@ Status extract_lines(const Frame& frame, const CameraTransform& transform, const
     if (s != Status::ok) return s;
     ++count;
   }
-  out->edge_points = w.points.count;
-  out->edge_points_dropped = w.points.dropped;
   out->count = count;
   return pair_edges(*out, &out->painted);
 }

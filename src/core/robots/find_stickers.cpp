@@ -3,6 +3,7 @@
 // rule. The grouping (the thesis assumes one robot of a colour): pixels
 // within kStickerGapPx of each other (Chebyshev) belong to one robot; the
 // kMaxRobotsPerTeam largest groups of kMinStickerPixels or more are robots.
+// A team with more than kMaxStickerRuns runs gives none (robots.hpp).
 #include <cstdint>
 
 #include "turf/robots.hpp"
@@ -21,11 +22,11 @@ constexpr std::uint8_t kTeamBit[kTeams] = {kCdtRed, kCdtDarkBlue};
 struct RunLists {
   Run* runs[kTeams];
   std::int32_t count[kTeams];
-  std::int32_t dropped;
+  std::int32_t dropped[kTeams];
 
   void add(int team, int y, int x0, int x1) {
     if (count[team] == kMaxStickerRuns) {
-      ++dropped;
+      ++dropped[team];
       return;
     }
     const auto index = static_cast<std::uint16_t>(count[team]);
@@ -129,10 +130,11 @@ StickerBlob blob_of(Run* runs, int n, int root, Team team, std::int32_t pixels, 
 Status find_stickers(const RobotPlanes& planes, StickerWorkspace* workspace, StickerBlobs* out) noexcept {
   if (workspace == nullptr || out == nullptr) return Status::invalid_argument;
   StickerWorkspace& ws = *workspace;
-  RunLists lists{{ws.runs[0], ws.runs[1]}, {0, 0}, 0};
+  RunLists lists{{ws.runs[0], ws.runs[1]}, {0, 0}, {0, 0}};
   scan_runs(planes, &lists);
   std::int32_t count = 0;
   for (int team = 0; team < kTeams; ++team) {
+    if (lists.dropped[team] > 0) continue;  // too many runs to be a robot's stickers (robots.hpp)
     Run* runs = ws.runs[team];
     const int n = lists.count[team];
     group(runs, n);
@@ -158,7 +160,7 @@ Status find_stickers(const RobotPlanes& planes, StickerWorkspace* workspace, Sti
     }
   }
   out->count = count;
-  out->runs_dropped = lists.dropped;
+  out->runs_dropped = lists.dropped[0] + lists.dropped[1];
   return Status::ok;
 }
 
