@@ -31,9 +31,10 @@ void add_robots_command(CLI::App* app, int* exit_status) {
                  "the frame 4x with each robot's centre (white), start line (yellow), searches (green: found dark "
                  "green, grey: reached the border) and foot (red: found, orange: the robot is nearer than this)");
   app->footer(
-      "Prints {\"status\":\"ok\",\"tilt\":\"ok\"|\"<status>\",\"robots\":[{\"team\":\"red\"|\"blue\",\"pixels\",\n"
-      "\"centre_px\":[x,y],\"foot_px\":[x,y]|null,\"found\":true|false,\"x_mm\",\"y_mm\",\"distance_mm\",\n"
-      "\"usable\",\"why_unusable\"}]} (mm in Sigma_robot: x right, y forward; null unless usable),\n"
+      "Prints {\"status\":\"ok\",\"tilt\":\"ok\"|\"<status>\",\"runs_dropped\":N,\"robots\":[{\"team\":\"red\"|\"blue\",\n"
+      "\"pixels\",\"centre_px\":[x,y],\"foot_px\":[x,y]|null,\"found\":true|false,\"x_mm\",\"y_mm\",\"distance_mm\",\n"
+      "\"usable\",\"why_unusable\"}]} (mm in Sigma_robot: x right, y forward; null unless usable;\n"
+      "runs_dropped > 0: a team had more sticker runs than any field scene and gave no robot),\n"
       "or {\"status\":\"<name>\",\"error\":\"...\"} with exit status 1 (2 for bad usage).");
   app->callback([o, exit_status] {
     const FootRule foot = o->foot;

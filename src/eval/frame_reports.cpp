@@ -1,5 +1,6 @@
 #include "eval/frame_reports.hpp"
 
+#include <algorithm>
 #include <memory>
 
 #include "reference/landmarks.hpp"
@@ -15,7 +16,10 @@ namespace {
 void reference_lines(const FrameWithCamera& in, const LineParams& params, LinesReport* out) {
   const ref::LinesD r =
       ref::extract_lines(in.frame, in.ref_transform, kErs1100Camera, in.kind, params, ref::Flavour::reference);
-  out->edge_points = static_cast<int>(r.points.size());
+  // As the core counts them: kMaxEdgePoints kept, the rest dropped.
+  const int found = static_cast<int>(r.points.size());
+  out->edge_points = std::min(found, kMaxEdgePoints);
+  out->edge_points_dropped = found - out->edge_points;
   for (const ref::EdgePointD& p : r.points) out->points.push_back(EdgePointReport{p.x, p.y, p.polarity});
   for (std::size_t k = 0; k < r.segments.size(); ++k) {
     const ref::SegmentD& g = r.segments[k];
@@ -87,6 +91,7 @@ void reference_robots(const FrameWithCamera& in, FootRule rule, RobotsReport* ou
   const ref::Planes planes = ref::median_filter(in.frame);
   double phi_deg = 0;
   out->tilt = ref::image_tilt(in.ref_transform, &phi_deg);
+  out->runs_dropped = ref::sticker_runs_dropped(planes);
   for (const ref::BlobD& b : ref::find_stickers(planes)) {
     RobotReport r{b.team, b.pixels, b.centre_x, b.centre_y, false, {}, {}, {}, 0, 0, false, out->tilt, 0, 0, 0};
     if (out->tilt == Status::ok) {
@@ -118,6 +123,7 @@ bool core_robots(const FrameWithCamera& in, FootRule rule, RobotsReport* out, Fa
   const Status s = extract_robots(in.frame, in.transform, in.model, rule, workspace.get(), result.get());
   if (s != Status::ok) return fail(f, s, "the robot step failed");
   out->tilt = result->tilt;
+  out->runs_dropped = result->runs_dropped;
   for (int k = 0; k < result->count; ++k) {
     const StickerBlob& b = result->blobs[k];
     const FootSearch& fs = result->searches[k];
@@ -249,7 +255,7 @@ bool report_robots(const FrameWithCamera& input, FootRule rule, Implementation i
 Json robots_json(const RobotsReport& r) {
   Json robots = Json::array();
   for (const RobotReport& robot : r.robots) robots.push_back(robot_json(robot));
-  return Json{{"status", "ok"}, {"tilt", status_name(r.tilt)}, {"robots", std::move(robots)}};
+  return Json{{"status", "ok"}, {"tilt", status_name(r.tilt)}, {"runs_dropped", r.runs_dropped}, {"robots", std::move(robots)}};
 }
 
 bool report_landmarks(const FrameWithCamera& input, Implementation impl, LandmarksReport* out, Failure* f) {

@@ -70,6 +70,7 @@ struct RobotReport {
 
 struct RobotsReport {
   Status tilt = Status::ok;
+  int runs_dropped = 0;  // sticker runs beyond kMaxStickerRuns (a team with more gives no robot)
   std::vector<RobotReport> robots;
 };
 

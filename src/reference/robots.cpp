@@ -41,19 +41,39 @@ Planes from_core(const RobotPlanes& planes) {
   return out;
 }
 
+namespace {
+
+constexpr std::uint8_t kTeamBits[kTeams] = {kCdtRed, kCdtDarkBlue};
+
+// A team's runs: the rows' stretches of its sticker pixels.
+int runs_of(const Planes& planes, int team) {
+  int runs = 0;
+  for (int y = 0; y < kImageHeight; ++y) {
+    const std::vector<std::uint8_t>& row = planes[static_cast<std::size_t>(y)];
+    for (int x = 0; x < kImageWidth; ++x) {
+      const bool on = (row[static_cast<std::size_t>(x)] & kTeamBits[team]) != 0;
+      runs += on && (x == 0 || (row[static_cast<std::size_t>(x - 1)] & kTeamBits[team]) == 0) ? 1 : 0;
+    }
+  }
+  return runs;
+}
+
+}  // namespace
+
+int sticker_runs_dropped(const Planes& planes) {
+  int dropped = 0;
+  for (int team = 0; team < kTeams; ++team) dropped += std::max(0, runs_of(planes, team) - kMaxStickerRuns);
+  return dropped;
+}
+
 std::vector<BlobD> find_stickers(const Planes& planes) {
   std::vector<BlobD> out;
-  const std::uint8_t bits[kTeams] = {kCdtRed, kCdtDarkBlue};
   for (int team = 0; team < kTeams; ++team) {
     const auto on = [&](int x, int y) {
-      return (planes[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] & bits[team]) != 0;
+      return (planes[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] & kTeamBits[team]) != 0;
     };
-    // More runs (a row's stretches of the team's pixels) than the core holds: no blob (robots.hpp).
-    int runs = 0;
-    for (int y = 0; y < kImageHeight; ++y) {
-      for (int x = 0; x < kImageWidth; ++x) runs += on(x, y) && (x == 0 || !on(x - 1, y)) ? 1 : 0;
-    }
-    if (runs > kMaxStickerRuns) continue;
+    // More runs than the core holds: no blob (robots.hpp).
+    if (runs_of(planes, team) > kMaxStickerRuns) continue;
     // Flood fill: sticker pixels within kStickerGapPx (Chebyshev) are one robot.
     std::vector<int> label(kImageWidth * kImageHeight, -1);
     struct Group {

@@ -28,6 +28,8 @@ struct BlobD {
   double centre_x, centre_y;
 };
 std::vector<BlobD> find_stickers(const Planes& planes);
+// The runs beyond kMaxStickerRuns, both teams (StickerBlobs::runs_dropped).
+int sticker_runs_dropped(const Planes& planes);
 
 // The 41 searches and the foot pixel; phi in degrees.
 struct SearchD {
