@@ -4,6 +4,7 @@
 // observation; then bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -139,8 +140,11 @@ TEST(Robots, StickersCloserThanTheGapAreOneRobotAndTheLargestTwoCount) {
 // stripes 3 px wide every 5 px over rows 0..29 (18 stripes x 30 rows = 540
 // runs after the median, 284 beyond the 256 kept) and a blue patch below.
 TEST(Robots, ATeamWithTooManyRunsGivesNoBlob) {
+  const auto red_stripes = [](Frame* frame, int last_row) {
+    for (int x = 0; x < kImageWidth; x += 5) fill(frame, x, 0, std::min(x + 2, kImageWidth - 1), last_row, kCdtRed);
+  };
   auto f = carpet();
-  for (int x = 0; x < kImageWidth; x += 5) fill(f.get(), x, 0, x + 2 < kImageWidth ? x + 2 : kImageWidth - 1, 29, kCdtRed);
+  red_stripes(f.get(), 29);
   fill(f.get(), 40, 40, 47, 47, kCdtDarkBlue);
   const StickerBlobs b = blobs_of(*f);
   EXPECT_EQ(b.runs_dropped, 540 - kMaxStickerRuns);
@@ -148,7 +152,7 @@ TEST(Robots, ATeamWithTooManyRunsGivesNoBlob) {
   EXPECT_EQ(b.blobs[0].team, Team::blue);
   // Over rows 0..13 (252 runs) every run is kept: one red robot.
   auto g = carpet();
-  for (int x = 0; x < kImageWidth; x += 5) fill(g.get(), x, 0, x + 2 < kImageWidth ? x + 2 : kImageWidth - 1, 13, kCdtRed);
+  red_stripes(g.get(), 13);
   const StickerBlobs c = blobs_of(*g);
   EXPECT_EQ(c.runs_dropped, 0);
   ASSERT_EQ(c.count, 1);
