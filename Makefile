@@ -314,6 +314,8 @@ cycles: cycles-selftest build/mipsel/cycle_harness build/host/cyclecount build/c
 	@bench/landmarks_cycles build/mipsel/cycle_harness build/corpus.pack $(LANDMARKS_STRIDE)
 	@echo "== VR4300 cycles per call of the localization step and its stages (SRL states; bench/srl_cycles)"
 	@bench/srl_cycles build/mipsel/cycle_harness
+	@echo "== VR4300 cycles per call of the active head (SRL states; bench/head_cycles)"
+	@bench/head_cycles build/mipsel/cycle_harness
 	@echo "== VR4300 cycles of one call a frame, process_frame, and its stages (build/mipsel/turf_firmware; bench/frame_cycles)"
 	@bench/frame_cycles build/mipsel/turf_firmware build/corpus.pack $(FRAME_STRIDE) 2>/dev/null
 	@bench/frame_cycles build/mipsel/turf_firmware build/corpus.pack $(FRAME_STRIDE) lenser 2>/dev/null

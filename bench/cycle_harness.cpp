@@ -29,7 +29,7 @@
 //                    per frame (SIGHTINGS: measure_landmark calls; TILT_OK 1 when
 //                    image_tilt succeeds, i.e. pair_landmarks is called)
 //
-// cycle_harness srl_list|srl_stages|srl_steps STATES: Sensor Resetting
+// cycle_harness srl_list|srl_stages|srl_steps|srl_head STATES: Sensor Resetting
 // Localization (turf/localization.hpp, kDefaultFilterParams) on realistic
 // filter states (bench/srl_cycles; docs/performance.md):
 //   srl_list     no measurement: builds the states and writes them to the file
@@ -42,6 +42,8 @@
 //                reset_from_line, estimate_pose
 //   srl_steps    srl_step (the whole step) with one unknown-kind reading, twice a
 //                state (the wall's and the painted line's), each from the saved state
+//   srl_head     choose_head (turf/head.hpp) on each state, with the loop's
+//                wall/line, landmark and both sets of views (bench/head_cycles)
 // The states and readings: bench/srl_states.hpp (24 filters: 8 each uniform,
 // converging, converged); the measured calls read the true pose after one more step.
 #include <cstdio>
@@ -163,7 +165,7 @@ void run(const char* name, std::uint32_t stride) {
 int main(int argc, char** argv) {
   if (argc >= 2 && std::strncmp(argv[1], "srl", 3) == 0) {
     const int status = argc == 3 ? bench::run_srl(argv[1], argv[2]) : -1;
-    if (status < 0) std::fprintf(stderr, "usage: cycle_harness srl_list|srl_stages|srl_steps STATES\n");
+    if (status < 0) std::fprintf(stderr, "usage: cycle_harness srl_list|srl_stages|srl_steps|srl_head STATES\n");
     return status < 0 ? 2 : status;
   }
   const bool robots = argc >= 2 && std::strncmp(argv[1], "robots", 6) == 0;
@@ -178,7 +180,7 @@ int main(int argc, char** argv) {
                  "       cycle_harness lines|ref_table|ref_libm|lines_points PACK [STRIDE]\n"
                  "       cycle_harness robots|robots_count PACK [STRIDE | @LIST]\n"
                  "       cycle_harness landmarks|landmarks_count PACK [STRIDE | @LIST]\n"
-                 "       cycle_harness srl_list|srl_stages|srl_steps STATES\n");
+                 "       cycle_harness srl_list|srl_stages|srl_steps|srl_head STATES\n");
     return 2;
   }
   const char* list = listed && argc == stride_arg + 1 && argv[stride_arg][0] == '@' ? argv[stride_arg] + 1 : nullptr;

@@ -8,7 +8,9 @@
 #include "core/localization/likelihood_kernel.hpp"
 #include "core/localization/line_kernel.hpp"
 #include "cycle_harness.hpp"
+#include "head_views.hpp"
 #include "srl_states.hpp"
+#include "turf/head.hpp"
 #include "turf/localization.hpp"
 #include "turf/tables.hpp"
 
@@ -171,11 +173,31 @@ void srl_measure(bool stages, bool list, const SrlState* states) {
   }
 }
 
+// srl_head: choose_head on every state with the closed loop's three sets of
+// views (head_views.hpp: the 5 wall/line views, the 5 landmark views, all
+// 10), in that order: call 3 k + set for state k.
+int srl_head(const SrlState* states) {
+  HeadView views[kLoopHeadViews];
+  if (!loop_head_views(views)) return 1;
+  static FilterWorkspace workspace;
+  for (int k = 0; k < kSrlStateCount; ++k) {
+    const HeadView* first[3] = {&views[0], &views[5], &views[0]};
+    const std::int32_t count[3] = {5, 5, kLoopHeadViews};
+    for (int set = 0; set < 3; ++set) {
+      HeadChoice choice{};
+      if (choose_head(states[k].filter, first[set], count[set], &workspace, &choice) != Status::ok) return 1;
+      g_sink = choice.view;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_srl(const char* mode, const char* path) {
   const bool list = std::strcmp(mode, "srl_list") == 0, stages = std::strcmp(mode, "srl_stages") == 0;
-  if (!list && !stages && std::strcmp(mode, "srl_steps") != 0) return -1;
+  const bool head = std::strcmp(mode, "srl_head") == 0;
+  if (!list && !stages && !head && std::strcmp(mode, "srl_steps") != 0) return -1;
   static SrlState states[kSrlStateCount];
   if (list) {
     if (srl_build_states(states) != 0) return 1;
@@ -197,6 +219,7 @@ int run_srl(const char* mode, const char* path) {
     std::fprintf(stderr, "cycle_harness: cannot read %s (made by srl_list)\n", path);
     return 1;
   }
+  if (head) return srl_head(states);
   srl_measure(stages, false, states);
   return 0;
 }

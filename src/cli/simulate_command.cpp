@@ -83,6 +83,13 @@ int return_task(const SimulateOptions& o, const CLI::App& app) {
   e.options.line_gate_mm = o.line_gate_mm;
   e.options.model_kinds_known = o.kinds_known;
   e.options.filter.line_reset = o.line_reset;
+  e.options.head = o.head;
+  e.options.start = o.start;
+  if (o.seconds > 0) {
+    e.options.max_seconds = o.seconds;
+  } else if (o.start == sim::ReturnStart::uniform) {
+    e.options.max_seconds = 60;
+  }
   // Within the options' ranges (1 .. 90 deg, (0, 1], 1 .. 4), so the q16 values fit and pass check_filter_params.
   if (o.landmark_bearing_sd_deg > 0) {
     (void)host::degrees_to_q16(o.landmark_bearing_sd_deg, &e.options.filter.landmark_bearing_sd_deg_q16);
@@ -286,6 +293,15 @@ void add_return_options(CLI::App* app, SimulateOptions* o) {
          "alone)")
       ->type_name("guarded|printed")
       ->check(CLI::IsMember({"guarded", "printed"}));
+  add_choice(app, "--head", &o->head, sim::kHeadModeNames,
+             "where the head looks once measuring: the thesis's pan schedule (default), or the active head "
+             "(choose_head: the view whose readings would tell the samples most, docs/head.md)");
+  add_choice(app, "--start", &o->start, sim::kReturnStartNames,
+             "thesis: the set-up of sec. 6.3 (default); uniform: global localization, the robot anywhere and the "
+             "samples uniform, no stop; the JSON adds the share localized and the median steps to it");
+  app->add_option("--seconds", o->seconds, "the longest run in simulated seconds (default 600; 60 with --start uniform)")
+      ->type_name("S")
+      ->check(CLI::Range(1.0, 36000.0));
   add_fault_option(app, o);
   app->add_option("--landmark-bearing-sd", o->landmark_bearing_sd_deg,
                   "the filter's landmark bearing sd in degrees (default: the library's, 2)")

@@ -28,6 +28,9 @@ struct SimulateOptions {
   double line_gate_mm = 0;
   bool kinds_known = true, printed_stop_rule = false;
   ResetRule line_reset = kDefaultFilterParams.line_reset;
+  sim::HeadMode head = sim::HeadMode::schedule;
+  sim::ReturnStart start = sim::ReturnStart::thesis;
+  double seconds = -1;  // return: the longest run (-1: 600 s, 60 s from a uniform start)
   // The filter's landmark noise model and its wall/line sigma_zeta scale
   // (FilterParams); negative: the library's default.
   double landmark_bearing_sd_deg = -1, landmark_distance_sd = -1, line_zeta_sd_scale = -1;

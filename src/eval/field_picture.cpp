@@ -18,7 +18,8 @@ namespace {
 // The picture spans x in [-1500, 1500], y in [-1250, 1250] mm at kScale px/mm.
 constexpr double kScale = 0.3, kHalfX = 1500, kHalfY = 1250;
 constexpr Rgb kOutside{90, 90, 90}, kCarpet{30, 110, 50}, kWhite{245, 245, 245}, kTruth{0, 0, 0},
-    kEstimate{230, 30, 30}, kCloud{120, 200, 255}, kObserved{255, 220, 0}, kRobot{40, 60, 200};
+    kEstimate{230, 30, 30}, kCloud{120, 200, 255}, kObserved{255, 220, 0}, kRobot{40, 60, 200},
+    kLookDown{255, 150, 40}, kLookUp{200, 60, 220};
 
 double px(double x_mm) { return (x_mm + kHalfX) * kScale; }
 double py(double y_mm) { return (kHalfY - y_mm) * kScale; }
@@ -94,7 +95,15 @@ bool write_field_picture(const std::string& out, const sim::ReturnRun& run, cons
                        static_cast<int>(py(p.y_mm)) + 1, kCloud);
     }
   }
-  std::vector<sim::FieldPose> truth{sim::kReturnStart}, estimate;
+  // Where the head looked, every fourth step: a stroke from the true pose
+  // along the optical axis's pan, orange looking down (walls/lines), magenta up (landmarks).
+  for (std::size_t k = 0; k < n; k += 4) {
+    const sim::ReturnStep& s = run.trace[k];
+    const double a = (s.truth.theta_deg + s.head.pan_deg) * sim::kPi / 180.0;
+    canvas.line(px(s.truth.x_mm), py(s.truth.y_mm), px(s.truth.x_mm + 250 * std::cos(a)),
+                py(s.truth.y_mm + 250 * std::sin(a)), 1.0, s.head.tilt_deg > 0 ? kLookUp : kLookDown);
+  }
+  std::vector<sim::FieldPose> truth{run.start}, estimate;
   for (const sim::ReturnStep& s : run.trace) {
     truth.push_back(s.truth);
     estimate.push_back(s.estimate);

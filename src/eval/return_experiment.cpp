@@ -50,6 +50,14 @@ ReturnSummary summarize(const std::vector<sim::ReturnRun>& runs) {
     s.confusions += r.confused;
     s.collisions += r.collisions > 0;
     s.worst = std::max(s.worst, std::fabs(r.e_x_mm));
+    s.localized += r.localized_steps >= 0;
+  }
+  std::vector<double> steps;
+  for (const sim::ReturnRun& r : runs) steps.push_back(r.localized_steps >= 0 ? r.localized_steps : 1e300);
+  std::sort(steps.begin(), steps.end());
+  if (!steps.empty()) {
+    const double m = steps[(steps.size() - 1) / 2];  // the lower median: an observed value
+    s.median_localized_steps = m < 1e300 ? m : -1;
   }
   return s;
 }
@@ -92,6 +100,8 @@ Json return_json(const ReturnExperiment& e, const std::vector<sim::ReturnRun>& r
               {"seed", o.seed},
               {"kinds", o.model_kinds_known ? "known" : "unknown"},
               {"line_reset", enum_name(o.filter.line_reset)},
+              {"head", sim::head_mode_name(o.head)},
+              {"start", sim::start_name(o.start)},
               {"line_gate_mm", num(o.line_gate_mm)},
               {"stop_rule", o.stop_max_sd_mm > 0 ? "guarded" : "printed"},
               {"landmark_bearing_sd_deg", num(o.filter.landmark_bearing_sd_deg_q16 / 65536.0)},
@@ -111,6 +121,10 @@ Json return_json(const ReturnExperiment& e, const std::vector<sim::ReturnRun>& r
                 {"confusions", s.confusions},
                 {"runs_with_collisions", s.collisions}}}};
   if (fault) out["fault"] = sim::fault_name(o.fault);
+  if (o.start == sim::ReturnStart::uniform) {
+    out["summary"]["localized"] = num(static_cast<double>(s.localized) / n);
+    out["summary"]["median_steps_to_localized"] = num(s.median_localized_steps);
+  }
   return out;
 }
 

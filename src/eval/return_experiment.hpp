@@ -29,6 +29,11 @@ struct ReturnSummary {
   Stat e_x, abs_e_x, t_g;
   int within_50 = 0, within_300 = 0, confusions = 0, stopped = 0, collisions = 0;
   double worst = 0;
+  // Global localization (ReturnStart::uniform): the runs localized at their
+  // end, and the median of the steps to it (a run never localized counts as
+  // beyond every other; -1 when half the runs or more never were).
+  int localized = 0;
+  double median_localized_steps = -1;
 };
 ReturnSummary summarize(const std::vector<sim::ReturnRun>& runs);
 

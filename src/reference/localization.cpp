@@ -77,11 +77,6 @@ PoseD move(const PoseD& p, const OdometryD& d) {
   return PoseD{p.x + d.dx * s + d.dy * c, p.y - d.dx * c + d.dy * s, p.theta + d.dtheta};
 }
 
-// sin and cos in q12 (times 4096, whole) of the nearest of 2,048 directions
-// to `deg` (ties up): libm's, rounded.
-struct GridSinCosD {
-  double sin, cos;
-};
 GridSinCosD grid_sincos(double deg) {
   const double k = std::fmod(round_half_up(bam_of(deg) / 2097152.0), 2048.0);
   const double a = k * (kPi / 1024.0);

@@ -91,6 +91,13 @@ PoseD move(const PoseD& pose, const OdometryD& noisy);
 // rounded), the noisy odometry in whole 1/16 mm (noisy_odometry's), the
 // rotated step rounded to 1/16 mm (ties up); not clamped. Exact in double.
 PoseD move_on_grid(const PoseD& pose, const OdometryD& noisy);
+// sin and cos in q12 (times 4096, whole) of the nearest of 2,048 directions
+// to `deg` (ties up): libm's, rounded (the grid of move_particle, also the
+// active head's rays).
+struct GridSinCosD {
+  double sin, cos;
+};
+GridSinCosD grid_sincos(double deg);
 
 // ------------------------------------------------------------------ weigh (sec. 4.3)
 

@@ -1,6 +1,7 @@
 #include "sim/return_task.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
@@ -25,14 +26,28 @@ struct RobotMemory {
   double x = 0, y = 0, age = 0;
 };
 
-// The samples spread around the start (sec. 6.3). False when the filter
-// refuses its parameters.
+// The samples spread around the start (sec. 6.3), or uniform over the field
+// (ReturnStart::uniform). False when the filter refuses its parameters.
 bool init_filter(const ReturnOptions& o, Random* start_rng, ParticleFilter* filter) {
   const turf::Pose start{q4_of_mm(kReturnStart.x_mm), q4_of_mm(kReturnStart.y_mm),
                          angle_of_deg(kReturnStart.theta_deg)};
   const std::uint32_t filter_seed = static_cast<std::uint32_t>(start_rng->next());
+  if (o.start == ReturnStart::uniform) return init_uniform(filter_seed, o.filter, filter) == Status::ok;
   return init_gaussian(filter_seed, o.filter, start, q4_of_mm(kStartSdMm),
                        static_cast<std::int32_t>(kStartSdDeg * 65536), filter) == Status::ok;
+}
+
+// ReturnStart::uniform's truth: anywhere inside the walls, 150 mm clear of
+// them and of the standing robot, any heading.
+FieldPose uniform_start(Random* rng) {
+  for (;;) {
+    const FieldPose p{rng->range(-kFieldHalfLengthMm + 150.0, kFieldHalfLengthMm - 150.0),
+                      rng->range(-kFieldHalfWidthMm + 150.0, kFieldHalfWidthMm - 150.0), rng->range(-180.0, 180.0)};
+    if (std::fabs(p.x_mm) + std::fabs(p.y_mm) <= kFieldCornerMm - 250.0 &&
+        std::hypot(p.x_mm - kStandingRobot.x_mm, p.y_mm - kStandingRobot.y_mm) > 300.0) {
+      return p;
+    }
+  }
 }
 
 // This step's decision from the estimate: stop past kStopX (sec. 6.3), else
@@ -47,7 +62,8 @@ Command return_decision(const ReturnOptions& o, const Estimate& e, const RobotMe
     // landmarks the robot keeps looking, and walks again if the samples
     // move back (sec. 6.3), until it has stood kSettledSeconds.
     *stood += kStepSeconds;
-    *over = !uses_landmarks(o.condition) || *stood >= kSettledSeconds;
+    // From a uniform start the run goes on: standing, it keeps looking.
+    *over = o.start == ReturnStart::thesis && (!uses_landmarks(o.condition) || *stood >= kSettledSeconds);
     return kStand;
   }
   out->stopped = false;
@@ -66,13 +82,16 @@ void walk_blocked(const Command& c, const GaitModel& model, const Gait& gait, Ra
 }
 
 // The head (sec. 6.3): t = 25 while measuring landmarks, -10 otherwise;
-// with both, the two alternate every head period. And what is looked for.
+// with both, the two alternate every head period; or the active head's
+// `chosen` view. And what is looked for.
 void plan_look(const ReturnOptions& o, bool measuring, const Estimate& e, const Command& c, int k, double t,
-               CameraState* head, Looking* looking) {
-  const bool landmark_phase = measuring && uses_landmarks(o.condition) &&
+               const HeadView* chosen, CameraState* head, Looking* looking) {
+  const bool landmark_phase =
+      chosen != nullptr ? chosen->landmarks
+                        : measuring && uses_landmarks(o.condition) &&
                               (o.condition == ReturnCondition::landmarks || head_phase(t) % 2 == 1);
   head->tilt_deg = landmark_phase ? kLandmarkTiltDeg : kLineTiltDeg;
-  head->pan_deg = scheduled_pan_deg(t);
+  head->pan_deg = chosen != nullptr ? angle_to_deg_q16(chosen->head.pan) / 65536.0 : scheduled_pan_deg(t);
   head->legs_mm = posture_legs_mm(c, k);
   const bool spread_ok = o.line_gate_mm <= 0 || e.sd_x < o.line_gate_mm;
   looking->lines = measuring && uses_lines(o.condition) && !landmark_phase && spread_ok;
@@ -121,6 +140,32 @@ ReturnStep trace_step(double t, const FieldPose& truth, const Estimate& e, const
 
 }  // namespace
 
+const EnumName<ReturnStart> kReturnStartNames[2] = {{ReturnStart::thesis, "thesis"}, {ReturnStart::uniform, "uniform"}};
+const EnumName<HeadMode> kHeadModeNames[2] = {{HeadMode::schedule, "schedule"}, {HeadMode::active, "active"}};
+
+std::vector<HeadView> return_head_views(ReturnCondition condition, ObserveMode observe, CameraKind camera) {
+  CameraModel model{};
+  (void)make_camera_model(kErs1100Camera, camera, &model);
+  const std::array<double, 3> legs = posture_legs_mm(kStand, 0);
+  const LegHeights heights{q4_of_mm(legs[0]), q4_of_mm(legs[1]), q4_of_mm(legs[2])};
+  std::vector<HeadView> views;
+  for (const bool landmarks : {false, true}) {
+    if (landmarks ? !uses_landmarks(condition) : !uses_lines(condition)) continue;
+    for (const int pan : {0, 30, -30, 60, -60}) {
+      const double tilt = landmarks ? kLandmarkTiltDeg : kLineTiltDeg;
+      const HeadLooks looks{!landmarks && observe == ObserveMode::frames, !landmarks, landmarks,
+                            q4_of_mm(kViewRangeMm), q4_of_mm(kHeadLandmarkNearMm), q4_of_mm(kViewRangeMm)};
+      HeadView v{};
+      if (make_head_view(kErs1100, model,
+                         head_angles_from_deg_q16(static_cast<std::int32_t>(tilt * 65536), pan * 65536, 0), heights,
+                         looks, &v) == Status::ok) {
+        views.push_back(v);
+      }
+    }
+  }
+  return views;
+}
+
 const EnumName<ReturnCondition> kReturnConditionNames[4] = {{ReturnCondition::dead_reckoning, "dead-reckoning"},
                                                              {ReturnCondition::landmarks, "landmarks"},
                                                              {ReturnCondition::lines, "lines"},
@@ -150,6 +195,7 @@ struct ReturnLoop {
   std::unique_ptr<ParticleFilter> filter = std::make_unique<ParticleFilter>();
   std::unique_ptr<FilterWorkspace> workspace = std::make_unique<FilterWorkspace>();
   Observer observer;
+  std::vector<HeadView> views;  // the active head's (HeadMode::active)
   Estimate e{};
   // The truth starts where the samples are centred (sec. 6.3: the samples spread around it).
   FieldPose truth = kReturnStart;
@@ -169,6 +215,7 @@ struct ReturnLoop {
       : o(options), out(result), gait_rng{run_seed(o.seed, run, 1)}, sense_rng{run_seed(o.seed, run, 2)},
         start_rng{run_seed(o.seed, run, 3)}, fault_rng{run_seed(o.seed, run, 4)}, observer(o.observe, o.render) {
     gait = draw_gait(o.gait, &gait_rng);
+    if (o.head == HeadMode::active) views = return_head_views(o.condition, o.observe, o.render.camera);
     fault_delay = static_cast<int>(fault_rng.integer(0, kFaultDelayMaxSteps));
   }
 
@@ -176,13 +223,15 @@ struct ReturnLoop {
     keep_broken("step " + std::to_string(k), what, &out->broken, &out->first_broken);
   }
   bool step(int k, std::string* error);
+  const HeadView* active_view(int k);
   void track_recovery(int k);
 };
 
 bool ReturnLoop::step(int k, std::string* error) {
   const double t = k * kStepSeconds;
-  // Measurements start once the mean x reaches 0 (sec. 6.3: past the robot).
-  if (!measuring && e.x >= 0) {
+  // Measurements start once the mean x reaches 0 (sec. 6.3: past the robot);
+  // from a uniform start, at once.
+  if (!measuring && (e.x >= 0 || o.start == ReturnStart::uniform)) {
     measuring = true;
     fault = draw_fault(o.fault, k + fault_delay, kStandingRobot, &fault_rng);
     out->fault_first_step = fault.first_step;
@@ -201,7 +250,7 @@ bool ReturnLoop::step(int k, std::string* error) {
   }
   CameraState head;
   Looking looking;
-  plan_look(o, measuring, e, c, k, t, &head, &looking);
+  plan_look(o, measuring, e, c, k, t, active_view(k), &head, &looking);
   Percept seen;
   const std::vector<OtherRobot> others{OtherRobot{kStandingRobot, Team::blue}};
   if (!look_through(fault, k, &observer, truth, head, others, looking, &sense_rng, &seen)) {
@@ -225,9 +274,25 @@ bool ReturnLoop::step(int k, std::string* error) {
   const double off = std::hypot(e.x - truth.x_mm, e.y - truth.y_mm);
   if (off > kConfusionErrorMm && std::hypot(e.sd_x, e.sd_y) < kConfusionSpreadMm) out->confused = true;
   track_recovery(k);
+  const bool localized = off <= kLocalizedMm && std::fabs(wrap_deg(e.theta - truth.theta_deg)) <= kLocalizedDeg;
+  if (!localized) out->localized_steps = -1;
+  if (localized && out->localized_steps < 0) out->localized_steps = k + 1;
   if (o.progress) o.progress(k + 1, t + kStepSeconds);
   if (o.trace) out->trace.push_back(trace_step(t, truth, e, c, head, used, seen, result, *filter));
   return true;
+}
+
+// The active head's choice from the filter as it stands (measuring only:
+// before, the schedule looks for the standing robot); nullptr for the schedule.
+const HeadView* ReturnLoop::active_view(int k) {
+  if (views.empty() || !measuring) return nullptr;
+  HeadChoice choice{};
+  const Status s = choose_head(*filter, views.data(), static_cast<std::int32_t>(views.size()), workspace.get(), &choice);
+  if (s != Status::ok) {
+    broke(k, std::string("choose_head: ") + status_name(s));
+    return nullptr;
+  }
+  return &views[static_cast<std::size_t>(choice.view)];
 }
 
 // The fault over (its last step done), the steps until the estimate is
@@ -250,6 +315,8 @@ bool run_return(const ReturnOptions& o, int run, ReturnRun* out, std::string* er
     return false;
   }
   ReturnLoop l(o, run, out);
+  if (o.start == ReturnStart::uniform) l.truth = uniform_start(&l.start_rng);
+  out->start = l.truth;
   if (!init_filter(o, &l.start_rng, l.filter.get())) {
     *error = "the filter refused its parameters";
     return false;

@@ -14,6 +14,7 @@
 #include "sim/faults.hpp"
 #include "sim/observe.hpp"
 #include "sim/walker.hpp"
+#include "turf/head.hpp"
 #include "turf/localization.hpp"
 #include "turf/names.hpp"
 
@@ -24,6 +25,34 @@ namespace sim {
 enum class ReturnCondition : std::uint8_t { dead_reckoning, landmarks, lines, both };
 extern const EnumName<ReturnCondition> kReturnConditionNames[4];  // dead-reckoning, landmarks, lines, both
 inline const char* condition_name(ReturnCondition c) { return name_in(kReturnConditionNames, c); }
+
+// Where the head looks once the samples are weighed (sec. 6.3, 7.2.1): the
+// thesis's pan schedule, or the active head (choose_head over
+// return_head_views, docs/head.md).
+enum class HeadMode : std::uint8_t { schedule, active };
+extern const EnumName<HeadMode> kHeadModeNames[2];  // schedule, active
+inline const char* head_mode_name(HeadMode m) { return name_in(kHeadModeNames, m); }
+
+// The active head's poses for a condition: pans -60 .. 60 deg by 30, at the
+// wall/line tilt (walls/lines, looking kViewRangeMm far) and at the landmark
+// tilt (landmarks from kHeadLandmarkNearMm to kViewRangeMm), the standing
+// posture's legs; straight ahead first (it wins ties). Walls count only where
+// they are read (frames; the model reads painted lines only, sec. 5.4.2).
+// Empty for dead reckoning.
+constexpr double kHeadLandmarkNearMm = 300.0;
+std::vector<HeadView> return_head_views(ReturnCondition condition, ObserveMode observe, CameraKind camera);
+
+// Where a run starts: the thesis's set-up (below: the samples around the
+// truth at (-950, 0), measuring from mean x = 0, the stop rule), or global
+// localization (issue 25): the truth anywhere in the field, the samples
+// uniform (init_uniform), measuring from the first step, the return
+// behaviour and its stop rule, but the run goes on (standing, looking) for
+// max_seconds; a run is localized from the step after which the estimate
+// stays within kLocalizedMm and kLocalizedDeg of the truth.
+enum class ReturnStart : std::uint8_t { thesis, uniform };
+extern const EnumName<ReturnStart> kReturnStartNames[2];  // thesis, uniform
+inline const char* start_name(ReturnStart s) { return name_in(kReturnStartNames, s); }
+constexpr double kLocalizedMm = 100.0, kLocalizedDeg = 10.0;
 
 // The thesis's set-up (sec. 6.3).
 constexpr FieldPose kReturnStart{-950, 0, 90};
@@ -70,6 +99,8 @@ struct ReturnOptions {
   // it begins 0 .. kFaultDelayMaxSteps steps (drawn) after the first
   // measuring step. none: the same window is drawn, with no effect.
   FaultClass fault = FaultClass::none;
+  HeadMode head = HeadMode::schedule;
+  ReturnStart start = ReturnStart::thesis;
   bool trace = false;  // keep every step, with its particles (for the pictures)
   std::function<void(int step, double t_s)> progress;  // called after every step, when set
 };
@@ -87,6 +118,7 @@ struct ReturnStep {
 
 struct ReturnRun {
   int run = 0;
+  FieldPose start = kReturnStart;  // the true pose the run started from
   double final_x_mm = 0, final_y_mm = 0, e_x_mm = 0;
   double t_g_s = -1;     // the time of the last stop; -1 when it never stopped
   bool stopped = false;  // stopped (and stayed) before max_seconds
@@ -102,6 +134,10 @@ struct ReturnRun {
   int fault_first_step = -1, fault_end_step = -1;
   bool fault_ended = false;
   int recovery_steps = -1;
+  // ReturnStart::uniform: the steps walked until the estimate was within
+  // kLocalizedMm and kLocalizedDeg of the truth and stayed there to the
+  // run's end (-1: not at the end).
+  int localized_steps = -1;
   // Promises broken: a core call's status outside its contract, the
   // filter's invariants (sim/filter_checks.hpp); the first few described.
   long broken = 0;
