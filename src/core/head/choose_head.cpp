@@ -39,10 +39,12 @@ Spread spread_of(const Pose* samples) noexcept {
     s[6] += std::int64_t{dt} * dt;
   }
   // n^2 var = n sum d^2 - (sum d)^2, exact (below 2^45); the means floored.
+  // (A product, not a left shift: sum dx dy may be negative.)
   constexpr int n = kHeadMomentShift;
+  constexpr std::int64_t m = kHeadMomentSamples;
   return Spread{x0 + static_cast<std::int32_t>(s[0] >> n), y0 + static_cast<std::int32_t>(s[1] >> n),
-                ((s[3] << n) - s[0] * s[0]) >> (2 * n), ((s[4] << n) - s[0] * s[1]) >> (2 * n),
-                ((s[5] << n) - s[1] * s[1]) >> (2 * n), ((s[6] << n) - s[2] * s[2]) >> (2 * n)};
+                (m * s[3] - s[0] * s[0]) >> (2 * n), (m * s[4] - s[0] * s[1]) >> (2 * n),
+                (m * s[5] - s[1] * s[1]) >> (2 * n), (m * s[6] - s[2] * s[2]) >> (2 * n)};
 }
 
 // n^T S n (mm^2) times 2^extra for a unit vector n in q14; 0 if rounding
