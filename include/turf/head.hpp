@@ -53,16 +53,18 @@ struct HeadLooks {
   mm_q4 landmark_near, landmark_far;  // e.g. 400 and 1800 mm
 };
 
-// A HeadView from the camera geometry: the bearings of the rays through the
-// middles of the image's left and right edges, projected on the field plane;
+// A HeadView from the camera geometry: the bearings where the image's left
+// and right edge columns meet the horizon (the horizontal direction of the
+// plane through the lens and the column: the floor's edges far away);
 // line_near the distance of the ground point at the middle of the bottom
 // edge, line_far the least of looks.line_far and the distance of the ground
 // point at the middle of the top edge (when that ray meets the field). A pose
 // whose bottom edge does not meet the field within line_far sees no wall or
-// line: `walls` and `painted_lines` are then false whatever looks asks. Statuses: those of
-// camera_transform (joint_out_of_range, impossible_posture, invalid_argument),
-// invalid_argument (a null pointer, looks' distances negative, landmark_near
-// > landmark_far, or the edges' bearings not 0 .. 180 deg apart).
+// line: `walls` and `painted_lines` are then false whatever looks asks.
+// Statuses: those of camera_transform (joint_out_of_range,
+// impossible_posture, invalid_argument), invalid_argument (a null pointer,
+// looks' distances negative, landmark_near > landmark_far, or the edges'
+// bearings not 0 .. 180 deg apart).
 Status make_head_view(const RobotConstants& robot, const CameraModel& camera, const HeadAngles& head,
                       const LegHeights& legs, const HeadLooks& looks, HeadView* out) noexcept;
 
@@ -86,7 +88,7 @@ struct HeadChoice {
 // normal and the heading; a landmark's direction and across it with the
 // heading) and sigma the reading's noise (eq. 4.3.12-4.3.13 with the filter's
 // zeta scale; the filter's landmark noise) at the cloud mean's distance.
-// The filter is not changed; workspace->poses holds the samples after the
+// Positions are taken in whole mm, within +-32,767 mm. The filter is not changed; workspace->poses holds the samples after the
 // call. Statuses: invalid_argument (a null pointer, view_count outside 1 ..
 // kMaxHeadViews, a view whose bearings are not 0 .. 180 deg apart or whose
 // distances are negative or reversed, filter params check_filter_params
