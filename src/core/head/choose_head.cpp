@@ -18,8 +18,6 @@ namespace {
 
 using head_kernel::clamp_mm;
 
-constexpr std::int32_t q14_of(q30 v) noexcept { return static_cast<std::int32_t>((v + (1 << 15)) >> 16); }
-
 // The cloud over the moment samples: mean position (mm), variances and
 // covariance of the position (mm^2), of the heading ((2^-16 turn)^2).
 struct Spread {
@@ -67,7 +65,7 @@ Worth worth_of(const Spread& s, const FilterParams& params) noexcept {
   const auto tt = static_cast<std::uint64_t>(s.tt > 0 ? s.tt : 0);
   for (int f = 0; f < kFieldLineCount; ++f) {
     const SrlLine& line = kSrlLines.line[f];
-    const std::int32_t c = q14_of(kSrlLines.cos[line.direction]), sn = q14_of(kSrlLines.sin[line.direction]);
+    const std::int32_t c = round_shift32(kSrlLines.cos[line.direction], 16), sn = round_shift32(kSrlLines.sin[line.direction], 16);
     const std::int32_t gap = (line.rho >> kMmShift) - ((s.mean_y * c - s.mean_x * sn) >> 14);
     const std::int32_t k = ((gap < 0 ? -gap : gap) + 8) >> 4;  // the nearest 16 mm step
     const std::int32_t step = k < kLineNoiseSteps ? k : kLineNoiseSteps;
@@ -107,14 +105,8 @@ std::int32_t along_line(std::int32_t direction, std::int32_t x, std::int32_t y) 
   return line_kernel::project(direction, -y, x);
 }
 
-// sin and cos (q12, move_particle's grid) of an angle.
-struct Ray {
-  std::int32_t cos, sin;
-};
-Ray ray_of(Angle a) noexcept {
-  const grid_trig::SinCosQ12 t = grid_trig::sincos(a);
-  return Ray{t.cos, t.sin};
-}
+// sin and cos in q12 on move_particle's grid (the rays of the view's edges).
+using Ray = grid_trig::SinCosQ12;
 
 // One sample against wall/line f: the distance lambda (mm), the bearing of
 // the foot of the perpendicular (counter-clockwise from the forward axis),
@@ -140,14 +132,14 @@ bool line_in_view(const LineFromSample& l, const HeadView& view, std::int32_t ne
   // The farther edge: the line reaches beyond line_near there (cos <= 0:
   // forever; at least lambda everywhere).
   if (l.lambda < near) {
-    const Ray far_edge = ray_of(Angle{inside ? (from_right > width / 2 ? from_right : width - from_right)
+    const Ray far_edge = grid_trig::sincos(Angle{inside ? (from_right > width / 2 ? from_right : width - from_right)
                                              : (to_right < to_left ? to_left : to_right)});
     if (far_edge.cos > 0 && lambda < near * far_edge.cos) return false;
   }
   if (inside) return lambda <= far * 4096 && l.w >= w_lo && l.w <= w_hi;
   // The nearer edge, delta from the foot (to the right: clockwise).
   const bool right_nearer = to_right < to_left;
-  const Ray edge = ray_of(Angle{right_nearer ? to_right : to_left});
+  const Ray edge = grid_trig::sincos(Angle{right_nearer ? to_right : to_left});
   if (edge.cos <= 0 || lambda > far * edge.cos) return false;
   // Along the line from the foot, lambda tan delta times cos delta: lambda
   // sin delta, towards n turned left for the left edge.
@@ -244,7 +236,8 @@ Status choose_head(const ParticleFilter& filter, const HeadView* views, std::int
         }
       }
       if (view.landmarks) {  // ... plus every landmark in view
-        const Ray right = ray_of(p.theta + view.bearing_right), left = ray_of(p.theta + view.bearing_left);
+        const Ray right = grid_trig::sincos(p.theta + view.bearing_right);
+        const Ray left = grid_trig::sincos(p.theta + view.bearing_left);
         const auto lm_near = static_cast<std::uint32_t>(clamp_mm(view.landmark_near));
         const auto lm_far = static_cast<std::uint32_t>(clamp_mm(view.landmark_far) < 46340 ? clamp_mm(view.landmark_far) : 46340);
         for (int l = 0; l < kLandmarkCount; ++l) {

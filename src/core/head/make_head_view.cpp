@@ -37,7 +37,8 @@ bool row_distance(const CameraTransform& t, const CameraModel& camera, subpx_q8 
   GroundPoint g{};
   if (ground_point(t, camera, camera.cx, y, &g) != Status::ok) return false;
   const std::uint64_t d2 = static_cast<std::uint64_t>(std::int64_t{g.x} * g.x + std::int64_t{g.y} * g.y);
-  *out = static_cast<mm_q4>(isqrt64(d2) > 0x7FFFFFFFu ? 0x7FFFFFFFu : isqrt64(d2));
+  const std::uint32_t d = isqrt64(d2);
+  *out = static_cast<mm_q4>(d > 0x7FFFFFFFu ? 0x7FFFFFFFu : d);
   return true;
 }
 
