@@ -11,6 +11,8 @@
 
 #include "../bench/head_views.hpp"
 #include "../bench/srl_states.hpp"
+#include "core/head/head_kernel.hpp"
+#include "core/numerics/grid_trig.hpp"
 #include "reference/head.hpp"
 #include "sim/return_task.hpp"
 #include "turf/head.hpp"
@@ -252,6 +254,61 @@ void compare(const ParticleFilter& f, const std::vector<HeadView>& views, Agreem
     ++a->off;
     ADD_FAILURE() << "core view " << c.view << ", reference " << r.view << ": " << lost << " bits lost";
   }
+}
+
+TEST(Head, Log2IsWithinItsStatedError) {
+  // Every magnitude, both words of the 64-bit value, and 2^k - 2 .. 2^k + 2
+  // (where the top bit moves and the low word's bits are shifted in).
+  Rng rng;
+  rng_seed(77, &rng);
+  double worst = 0;
+  const auto check = [&worst](std::uint64_t v) {
+    const double e = std::fabs(head_kernel::log2_q8(v) - 256 * std::log2(static_cast<double>(v)));
+    worst = std::max(worst, e);
+  };
+  for (int top = 0; top < 64; ++top) {
+    for (int d = -2; d <= 2; ++d) {
+      const std::uint64_t v = (std::uint64_t{1} << top) + static_cast<std::uint64_t>(d);
+      if (v != 0 && v >> top <= 1) check(v);
+    }
+    for (int i = 0; i < 2000; ++i) {
+      const std::uint64_t v = (std::uint64_t{rng_next(&rng)} << 32 | rng_next(&rng)) >> (63 - top);
+      check(v | 1u);
+    }
+  }
+  EXPECT_EQ(head_kernel::log2_q8(0), 0);
+  EXPECT_LE(worst, 0.005 * 256);  // head_kernel.hpp: below 0.005 bit
+  EXPECT_GT(worst, 0.0);
+}
+
+TEST(Head, TheOctantPrefilterKeepsEveryLandmarkTheRaysTake) {
+  // choose_head tests a landmark against the edges' rays only when its octant
+  // is among the wedge's (widened by 0.35 deg): that must never drop one the
+  // rays take (near and far, on the axes, wedges from 2^-32 turn to 180 deg),
+  // and it should drop most of those a narrow wedge does not hold.
+  Rng rng;
+  rng_seed(4096, &rng);
+  const auto any = [&rng](std::int32_t r) { return static_cast<std::int32_t>(rng_below(&rng, 2u * r + 1)) - r; };
+  int taken = 0, kept = 0, outside = 0, outside_dropped = 0;
+  for (int t = 0; t < 200000; ++t) {
+    const Angle theta{t % 4 == 0 ? (rng_next(&rng) >> 29) << 29 : rng_next(&rng)};
+    const std::uint32_t widths[5] = {1u, 1u << 21, (1u << 22) + rng_below(&rng, 4096), 0x7FFFFFFFu,
+                                     0x08000000u + (rng_next(&rng) >> 3)};
+    const Angle right{t % 3 == 0 ? (rng_next(&rng) >> 29) << 29 : rng_next(&rng)};
+    const Angle left{right.bam + widths[t % 5]};
+    const std::int32_t r = t % 3 == 0 ? 3 : t % 3 == 1 ? 200 : 34000;
+    const std::int32_t x = t % 7 == 0 ? 0 : any(r), y = t % 11 == 0 ? 0 : any(r);
+    const grid_trig::SinCosQ12 a = grid_trig::sincos(theta + right), b = grid_trig::sincos(theta + left);
+    const bool rays = a.cos * y - a.sin * x >= 0 && b.cos * y - b.sin * x <= 0;
+    const bool octants = (head_kernel::octant_bit(x, y) & head_kernel::octants_near(theta + right, theta + left)) != 0;
+    taken += rays ? 1 : 0;
+    kept += rays && octants ? 1 : 0;
+    const bool narrow = widths[t % 5] >= (1u << 22) && widths[t % 5] < (1u << 29);  // 0.35 .. 45 deg
+    if (!rays && narrow && (x != 0 || y != 0)) ++outside, outside_dropped += octants ? 0 : 1;
+  }
+  EXPECT_GT(taken, 20000);
+  EXPECT_EQ(kept, taken);
+  EXPECT_GT(outside_dropped, outside / 2);
 }
 
 TEST(HeadDifferential, TheChoiceOnTheSrlStatesIsTheReferences) {
