@@ -10,6 +10,7 @@
 
 #include "core/localization/likelihood_kernel.hpp"
 #include "core/localization/line_kernel.hpp"
+#include "core/localization/weight_update.hpp"
 #include "localization_fixtures.hpp"
 #include "turf/localization.hpp"
 #include "turf/tables.hpp"
@@ -85,6 +86,35 @@ TEST(Localization, EachKindWeighsItsOwnCandidates) {
   ASSERT_EQ(line_likelihood(at, LineReading{LineKind::wall, line.lambda, line.zeta}, kDefaultFilterParams, &as_wall), Status::ok);
   EXPECT_NEAR(as_unknown, as_line * 3.0 / 11.0, as_line * 0.01);  // 1/11 of the sum against 1/3
   EXPECT_EQ(as_wall, 0u);  // no wall 250 mm away in that direction
+}
+
+TEST(Localization, TheStagesWeightSumCarriesOutOfItsLowWord) {
+  // weight_update::weight_sum adds in 32 bits and counts the carries: every
+  // weight 2^32 - 1 (399 carries), sums that reach 2^32 exactly once, at the
+  // last weight or the first pair, and any weights, against a 64-bit sum.
+  Fixture fx;
+  ParticleFilter& f = *fx.filter;
+  Rng rng;
+  rng_seed(31, &rng);
+  const auto check = [&f]() {
+    std::uint64_t plain = 0;
+    for (const Particle& p : f.particles) plain += p.weight;
+    EXPECT_EQ(weight_update::weight_sum(f), plain);
+  };
+  for (Particle& p : f.particles) p.weight = 0xFFFFFFFFu;
+  check();
+  EXPECT_EQ(weight_update::weight_sum(f), 400 * std::uint64_t{0xFFFFFFFFu});
+  for (Particle& p : f.particles) p.weight = 0;
+  EXPECT_EQ(weight_update::weight_sum(f), 0u);
+  f.particles[kParticleCount - 1].weight = 1;
+  f.particles[0].weight = 0xFFFFFFFFu;
+  EXPECT_EQ(weight_update::weight_sum(f), std::uint64_t{1} << 32);
+  f.particles[kParticleCount - 1].weight = 0, f.particles[1].weight = 1;
+  EXPECT_EQ(weight_update::weight_sum(f), std::uint64_t{1} << 32);
+  for (int trial = 0; trial < 50; ++trial) {
+    for (Particle& p : f.particles) p.weight = rng_next(&rng) >> (trial % 32);
+    check();
+  }
 }
 
 TEST(Localization, WeighMultipliesTheWeightsByTheLikelihoods) {

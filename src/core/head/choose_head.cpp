@@ -5,6 +5,7 @@
 
 #include "core/localization/line_kernel.hpp"
 #include "core/localization/line_noise_model.hpp"
+#include "core/localization/weight_update.hpp"
 #include "core/numerics/grid_trig.hpp"
 #include "head_kernel.hpp"
 #include "turf/field.hpp"
@@ -171,6 +172,7 @@ bool line_in_view(const LineFromSample& l, const HeadView& view, std::int32_t ne
 // weight.
 template <bool kShifted>
 void take_samples(const Particle* particles, int shift, std::uint32_t sum, Pose* samples) noexcept {
+  static_assert(kParticleCount % 4 == 0, "the particles go four at a time");
   const auto weight = [shift](const Particle& p) { return kShifted ? p.weight >> shift : p.weight; };
   std::uint32_t cumulative = 0, pointer = sum >> (kHeadMomentShift + 1);
   int k = 0;
@@ -199,33 +201,19 @@ void take_samples(const Particle* particles, int shift, std::uint32_t sum, Pose*
 
 // The samples from the filter's weights; false when they sum to 0.
 bool draw_samples(const ParticleFilter& filter, Pose* samples) noexcept {
-  const Particle* particles = filter.particles;
-  static_assert(kParticleCount % 4 == 0, "the particles go four at a time");
-  // The sum in 32 bits (modulo 2^32) and of the weights' top 23 bits (no
-  // overflow for 400): when the latter is small the former is exact.
-  std::uint32_t sum = 0, top_sum = 0;
-  for (int i = 0; i < kParticleCount; i += 4) {
-    const std::uint32_t a = particles[i].weight, b = particles[i + 1].weight, c = particles[i + 2].weight,
-                        d = particles[i + 3].weight;
-    sum += a + b + c + d;
-    top_sum += (a >> 9) + (b >> 9) + (c >> 9) + (d >> 9);
-  }
-  // sum - 512 top_sum is below 512 per particle: the true sum is below
-  // 512 (top_sum + kParticleCount), under 2^32 unless top_sum is this large.
-  if (top_sum < (1u << 23) - kParticleCount) {
-    if (sum == 0) return false;
-    take_samples<false>(particles, 0, sum, samples);
+  const std::uint64_t total = weight_update::weight_sum(filter);
+  if (total == 0) return false;
+  if (total >> 32 == 0) {
+    take_samples<false>(filter.particles, 0, static_cast<std::uint32_t>(total), samples);
     return true;
   }
   // The shift that brings the sum into 32 bits; then it is at least 1 (some
   // weight is above 2^shift).
-  std::uint64_t total = 0;
-  for (int i = 0; i < kParticleCount; ++i) total += particles[i].weight;
   int shift = 0;
   while (total >> shift >= (std::uint64_t{1} << 32)) ++shift;
-  sum = 0;
-  for (int i = 0; i < kParticleCount; ++i) sum += particles[i].weight >> shift;
-  take_samples<true>(particles, shift, sum, samples);
+  std::uint32_t sum = 0;
+  for (const Particle& p : filter.particles) sum += p.weight >> shift;
+  take_samples<true>(filter.particles, shift, sum, samples);
   return true;
 }
 

@@ -14,12 +14,8 @@
 namespace turf {
 namespace weight_update {
 
-// The sum of the weights (each < 2^32: the sum fits 41 bits).
-inline std::uint64_t weight_sum(const ParticleFilter& f) noexcept {
-  std::uint64_t w = 0;
-  for (const Particle& p : f.particles) w += p.weight;
-  return w;
-}
+// The sum of the weights (each < 2^32: the sum fits 41 bits); weight_sum.cpp.
+std::uint64_t weight_sum(const ParticleFilter& f) noexcept;
 
 inline void apply(const likelihood_q31* likelihood, likelihood_q31 best, ParticleFilter* f, WeighResult* out) noexcept {
   // Bring the weights' sum W below 2^32 (every step keeps it <= 2^31; a
