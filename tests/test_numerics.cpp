@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "core/numerics/word_sum.hpp"
 #include "eval/numerics_accuracy.hpp"
 #include "reference/numerics_grid.hpp"
 #include "turf/numerics.hpp"
@@ -222,6 +223,38 @@ TEST(DivRound, RangeEndsAndStatuses) {
   EXPECT_EQ(div_round(1, 1, -1, &v), Status::invalid_argument);
   EXPECT_EQ(div_round(1, 1, 0, nullptr), Status::invalid_argument);
   EXPECT_EQ(v, 42);
+}
+
+TEST(WordSum, IsTheSixtyFourBitSumSignedOrNot) {
+  // Products of every sign and size, sums that cross zero and 2^32 both ways,
+  // against int64 and uint64 sums (the SRL's weights, means and moments).
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  const auto next = [&state]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<std::uint32_t>(state >> 32);
+  };
+  for (int trial = 0; trial < 200; ++trial) {
+    WordSum<std::int32_t> s;
+    WordSum<std::uint32_t> u;
+    std::int64_t s_plain = 0;
+    std::uint64_t u_plain = 0;
+    for (int k = 0; k < 400; ++k) {
+      const auto a = static_cast<std::int32_t>(next() >> (trial % 31)), b = static_cast<std::int32_t>(next());
+      s.add_product(a, b);
+      s_plain += std::int64_t{a} * b;
+      const std::uint32_t c = next() >> (trial % 32), d = next() >> 8;
+      u.add_product(c, d);
+      u.add(c);
+      u_plain += std::uint64_t{c} * d + c;
+    }
+    EXPECT_EQ(static_cast<std::int64_t>(s.bits()), s_plain);
+    EXPECT_EQ(u.bits(), u_plain);
+  }
+  WordSum<std::int32_t> back;  // below zero and back: -1 + 1
+  back.add_product(-1, 1);
+  EXPECT_EQ(back.bits(), 0xFFFFFFFFFFFFFFFFull);
+  back.add_product(1, 1);
+  EXPECT_EQ(back.bits(), 0u);
 }
 
 }  // namespace

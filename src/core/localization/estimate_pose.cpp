@@ -4,6 +4,7 @@
 
 #include "core/numerics/bits.hpp"
 #include "core/numerics/grid_trig.hpp"
+#include "core/numerics/word_sum.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "weight_update.hpp"
@@ -42,21 +43,29 @@ Status estimate_pose(const ParticleFilter& filter, PoseEstimate* out) noexcept {
   // own steps keep the sum at most 2^31): each fits an int32 and every
   // product below is one MULT.
   const int shift = total >= kWeightTotal ? bits::highest_bit64(total) - 30 : 0;
-  std::int64_t sx = 0, sy = 0, sc = 0, ss = 0;
-  total = 0;
+  // Positions and headings in two loops, and the shifted weights' sum (below
+  // 2^31) in 32 bits: one loop would keep more sums than the target has
+  // registers.
+  WordSum<std::int32_t> wx, wy, wc, ws;
+  std::uint32_t shifted_total = 0;
   for (const Particle& p : filter.particles) {
     const auto w = static_cast<std::int32_t>(p.weight >> shift);  // |x| <= kPoseLimit < 2^21: sums < 2^52
-    total += static_cast<std::uint32_t>(w);
-    sx += std::int64_t{w} * clamp_to_pose_limit(p.pose.x);
-    sy += std::int64_t{w} * clamp_to_pose_limit(p.pose.y);
-    const grid_trig::SinCosQ12 t = grid_trig::sincos(p.pose.theta);
-    sc += std::int64_t{w} * t.cos;  // q12: sums < 2^31 * 2^12
-    ss += std::int64_t{w} * t.sin;
+    shifted_total += static_cast<std::uint32_t>(w);
+    wx.add_product(w, clamp_to_pose_limit(p.pose.x));
+    wy.add_product(w, clamp_to_pose_limit(p.pose.y));
   }
-  if (total == 0) return Status::domain_error;
+  for (const Particle& p : filter.particles) {
+    const auto w = static_cast<std::int32_t>(p.weight >> shift);
+    const grid_trig::SinCosQ12 t = grid_trig::sincos(p.pose.theta);
+    wc.add_product(w, t.cos);  // q12: sums < 2^31 * 2^12
+    ws.add_product(w, t.sin);
+  }
+  const auto sx = static_cast<std::int64_t>(wx.bits()), sy = static_cast<std::int64_t>(wy.bits());
+  const auto sc = static_cast<std::int64_t>(wc.bits()), ss = static_cast<std::int64_t>(ws.bits());
+  if (shifted_total == 0) return Status::domain_error;
   PoseEstimate e{};
-  e.mean.x = divide(sx, static_cast<std::uint32_t>(total));
-  e.mean.y = divide(sy, static_cast<std::uint32_t>(total));
+  e.mean.x = divide(sx, shifted_total);
+  e.mean.y = divide(sy, shifted_total);
   // The circular mean: atan2 of the sums, brought into int32 together.
   const std::uint64_t big = (sc < 0 ? 0 - static_cast<std::uint64_t>(sc) : static_cast<std::uint64_t>(sc)) |
                             (ss < 0 ? 0 - static_cast<std::uint64_t>(ss) : static_cast<std::uint64_t>(ss));
@@ -67,18 +76,26 @@ Status estimate_pose(const ParticleFilter& filter, PoseEstimate* out) noexcept {
   }
   // Second moments in q2 mm (|d| < 2^15 for |d| < 8 m; clamped beyond) and
   // 2^-16 turns, over the weights >> 8.
-  std::uint64_t qx = 0, qy = 0, qt = 0, dropped = 0;
+  // Again positions and headings apart, and the dropped weights' sum (below
+  // 2^23) in 32 bits.
+  WordSum<std::uint32_t> wqx, wqy, wqt;
+  std::uint32_t dropped = 0;
+  const int drop = shift + kWeightDrop;  // (w >> shift) >> kWeightDrop, shift <= 10
   const auto clamp15 = [](std::int32_t d) { return d > 32767 ? 32767 : d < -32767 ? -32767 : d; };
   for (const Particle& p : filter.particles) {
-    const std::uint32_t w = (p.weight >> shift) >> kWeightDrop;  // < 2^23
+    const std::uint32_t w = p.weight >> drop;  // < 2^23
     dropped += w;
     const std::int32_t dx = clamp15((clamp_to_pose_limit(p.pose.x) - e.mean.x) >> 2);  // < 2^22: int32
     const std::int32_t dy = clamp15((clamp_to_pose_limit(p.pose.y) - e.mean.y) >> 2);
-    const std::int32_t dt = (p.pose.theta - e.mean.theta).signed_bam() >> 16;  // wrapped
-    qx += std::uint64_t{w} * static_cast<std::uint32_t>(dx * dx);  // squares < 2^30: one MULTU each
-    qy += std::uint64_t{w} * static_cast<std::uint32_t>(dy * dy);
-    qt += std::uint64_t{w} * static_cast<std::uint32_t>(dt * dt);
+    wqx.add_product(w, static_cast<std::uint32_t>(dx * dx));  // squares < 2^30: one MULTU each
+    wqy.add_product(w, static_cast<std::uint32_t>(dy * dy));
   }
+  for (const Particle& p : filter.particles) {
+    const std::uint32_t w = p.weight >> drop;
+    const std::int32_t dt = (p.pose.theta - e.mean.theta).signed_bam() >> 16;  // wrapped
+    wqt.add_product(w, static_cast<std::uint32_t>(dt * dt));
+  }
+  const std::uint64_t qx = wqx.bits(), qy = wqy.bits(), qt = wqt.bits();
   e.sd_x = static_cast<mm_q4>(spread(qx, dropped) << 2);
   e.sd_y = static_cast<mm_q4>(spread(qy, dropped) << 2);
   e.sd_theta_deg_q16 = static_cast<std::int32_t>(spread(qt, dropped) * 360u);  // 2^-16 turn = 360 / 2^16 deg

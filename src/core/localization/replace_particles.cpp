@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "core/numerics/bits.hpp"
+#include "core/numerics/word_sum.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 #include "weight_update.hpp"
@@ -42,18 +43,20 @@ Status replace_particles(ParticleFilter* filter, FilterWorkspace* workspace) noe
 std::int32_t effective_sample_size(const ParticleFilter& filter) noexcept {
   // w >> 16 < 2^16 for every weight: the sum < 2^25, its square < 2^50, the
   // squares' sum < 400 * 2^32; one division.
-  std::uint64_t sum = 0, squares = 0;
+  std::uint32_t sum = 0;
+  WordSum<std::uint32_t> sum_of_squares;
   for (const Particle& p : filter.particles) {
-    const std::uint64_t w = p.weight >> 16;
+    const std::uint32_t w = p.weight >> 16;
     sum += w;
-    squares += w * w;
+    sum_of_squares.add(w * w);
   }
+  const std::uint64_t squares = sum_of_squares.bits();
   if (squares == 0) return 0;
   // ESS <= N: the quotient fits; udiv64_32 needs a 32-bit divisor.
   int shift = 0;
   while ((squares >> shift) > 0xFFFFFFFFu) ++shift;
   std::uint32_t ess = 0;
-  udiv64_32((sum * sum) >> shift, static_cast<std::uint32_t>(squares >> shift), &ess, nullptr);
+  udiv64_32((std::uint64_t{sum} * sum) >> shift, static_cast<std::uint32_t>(squares >> shift), &ess, nullptr);
   return static_cast<std::int32_t>(ess);
 }
 

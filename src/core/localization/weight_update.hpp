@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "core/numerics/bits.hpp"
+#include "core/numerics/word_sum.hpp"
 #include "turf/localization.hpp"
 #include "turf/numerics.hpp"
 
@@ -26,13 +27,14 @@ inline void apply(const likelihood_q31* likelihood, likelihood_q31 best, Particl
     for (Particle& p : f->particles) p.weight >>= shift;
     w_total = weight_sum(*f);
   }
-  std::uint64_t total = 0;
+  WordSum<std::uint32_t> sum;
   std::int32_t nonzero = 0;
   for (int i = 0; i < kParticleCount; ++i) {
-    const std::uint64_t v = std::uint64_t{f->particles[i].weight} * likelihood[i];
-    total += v;
-    nonzero += v != 0 ? 1 : 0;
+    const std::uint32_t w = f->particles[i].weight, l = likelihood[i];
+    sum.add_product(w, l);
+    nonzero += w != 0 && l != 0 ? 1 : 0;
   }
+  const std::uint64_t total = sum.bits();
   out->best = best;
   out->nonzero = nonzero;
   out->mean = 0;
@@ -40,11 +42,23 @@ inline void apply(const likelihood_q31* likelihood, likelihood_q31 best, Particl
   std::uint32_t mean = 0;
   udiv64_32(total, static_cast<std::uint32_t>(w_total), &mean, nullptr);  // < max L < 2^24
   out->mean = mean;
-  // Scale the products so that their sum has its top bit at 2^30.
+  // Scale the products so that their sum has its top bit at 2^30. Each
+  // product is at most the sum, so a product shifted down keeps 31 bits and
+  // comes from its two words by 32-bit shifts (1 .. 25 places: the sum is
+  // below 2^56), and one shifted up was below 2^31 already.
   const int top = bits::highest_bit64(total);
-  for (int i = 0; i < kParticleCount; ++i) {
-    const std::uint64_t v = std::uint64_t{f->particles[i].weight} * likelihood[i];
-    f->particles[i].weight = static_cast<weight_q31>(top > 30 ? v >> (top - 30) : v << (30 - top));
+  if (top > 30) {
+    const int down = top - 30;
+    for (int i = 0; i < kParticleCount; ++i) {
+      const std::uint64_t v = std::uint64_t{f->particles[i].weight} * likelihood[i];
+      f->particles[i].weight = static_cast<weight_q31>(static_cast<std::uint32_t>(v) >> down |
+                                                       static_cast<std::uint32_t>(v >> 32) << (32 - down));
+    }
+  } else {
+    const int up = 30 - top;
+    for (int i = 0; i < kParticleCount; ++i) {
+      f->particles[i].weight = static_cast<weight_q31>((f->particles[i].weight * likelihood[i]) << up);
+    }
   }
 }
 
