@@ -239,7 +239,9 @@ TEST(WordSum, IsTheSixtyFourBitSumSignedOrNot) {
     std::int64_t s_plain = 0;
     std::uint64_t u_plain = 0;
     for (int k = 0; k < 400; ++k) {
-      const auto a = static_cast<std::int32_t>(next() >> (trial % 31)), b = static_cast<std::int32_t>(next());
+      // |a b| < 2^51 (a position's 21 bits times a weight's 31): the sums
+      // stay far inside int64, as WordSum requires.
+      const auto a = static_cast<std::int32_t>(next()) >> (trial % 31), b = static_cast<std::int32_t>(next()) >> 11;
       s.add_product(a, b);
       s_plain += std::int64_t{a} * b;
       const std::uint32_t c = next() >> (trial % 32), d = next() >> 8;

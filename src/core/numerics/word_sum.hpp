@@ -2,7 +2,9 @@
 // 32-bit registers) the compiler's 64-bit add copies its register pair at
 // every add; this one is four instructions a term: the low words added, the
 // carry out of them, the high words and the carry added. Signed (High =
-// int32) or unsigned, the two words are the sum's two's-complement bits.
+// int32) or unsigned, the two words are the sum's two's-complement bits, as
+// long as the sum and every partial sum fit the 64-bit type (the callers'
+// sums are below 2^61).
 #ifndef TURF_CORE_WORD_SUM_HPP
 #define TURF_CORE_WORD_SUM_HPP
 
