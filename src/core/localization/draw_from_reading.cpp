@@ -15,8 +15,10 @@ namespace turf {
 
 namespace {
 
-// round(n * sd / 4096): a q12 deviate in sd's units.
-std::int64_t scaled(q12 n, std::int64_t sd) noexcept { return round_shift(n * sd, kQ12Shift); }
+// round(n * sd / 4096): a q12 deviate in sd's units. Every sd fits 31 bits
+// (a distance's below 2^17 in q4, an angle's below 2^30 in binary angle
+// units), so the product is one 32 x 32 multiply.
+std::int64_t scaled(q12 n, std::int32_t sd) noexcept { return round_shift(std::int64_t{n} * sd, kQ12Shift); }
 
 // a + round(t (b - a) / 2^32) for t a q32 fraction: a point of a segment.
 mm_q4 along(mm_q4 a, mm_q4 b, std::uint32_t t) noexcept {
@@ -45,7 +47,7 @@ Status draw_line(const LineDraw& draw, std::int32_t attempts, Rng* rng, Pose* ou
     std::int64_t lambda = reading.lambda + scaled(n.n_x, sigma.lambda_q4);
     if (lambda < 0) lambda = 0;
     if (lambda > kPoseLimit) lambda = kPoseLimit;
-    const Angle zeta = reading.zeta + Angle{static_cast<std::uint32_t>(scaled(n.n_y, sigma.zeta_bam))};
+    const Angle zeta = reading.zeta + Angle{static_cast<std::uint32_t>(scaled(n.n_y, static_cast<std::int32_t>(sigma.zeta_bam)))};
     // u grows along n = (-sin kappa, cos kappa): the robot is lambda against n
     // below the line, along it above; its foot direction kappa +- 90 deg.
     const std::int64_t nx = -std::int64_t{kSrlLines.sin[line.direction]}, ny = kSrlLines.cos[line.direction];
@@ -98,7 +100,7 @@ void landmark_arc(const landmark_kernel::LandmarkContext& c, std::int64_t sigma_
 
 Status draw_landmark(const LandmarkDraw& draw, std::int32_t attempts, Rng* rng, Pose* out) noexcept {
   const landmark_kernel::LandmarkContext& c = draw.context;
-  const std::int64_t sigma_d = draw.sigma_distance, sigma_b = draw.sigma_bearing;
+  const auto sigma_d = static_cast<std::int32_t>(draw.sigma_distance), sigma_b = static_cast<std::int32_t>(draw.sigma_bearing);
   for (std::int32_t a = 0; a < attempts; ++a) {
     // The draws: the direction from the landmark (uniform over the arc that
     // can reach the field, landmark_arc), then one output for the noise of
