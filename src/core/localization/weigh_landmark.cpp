@@ -60,16 +60,19 @@ bool make_context(const LandmarkReading& r, const FilterParams& p, LandmarkConte
 // the small angle's cosine (docs/localization.md, "Weighing by a landmark"),
 // without an atan2, a square root or a division a sample.
 likelihood_q31 likelihood_of(const LandmarkContext& c, const Pose& pose) noexcept {
-  const std::int64_t vx = std::int64_t{c.x} - clamp_to_pose_limit(pose.x);  // |.| < 2^22
-  const std::int64_t vy = std::int64_t{c.y} - clamp_to_pose_limit(pose.y);
+  // |v| < 2^22 (a landmark's position, a pose within kPoseLimit): int32, so
+  // that each product below is one 32 x 32 multiply.
+  const std::int32_t vx = c.x - clamp_to_pose_limit(pose.x);
+  const std::int32_t vy = c.y - clamp_to_pose_limit(pose.y);
   const SinCos u = fine_trig::sincos(pose.theta + c.bearing);  // q30
   // Across first (in 1/256 mm, so that its rounding is far below d sigma_b): it rejects most of a spread cloud.
-  const std::int64_t across = round_shift(vy * u.cos - vx * u.sin, kQ30Shift - 4);  // < 2^27
+  const std::int64_t across =
+      round_shift(std::int64_t{vy} * u.cos - std::int64_t{vx} * u.sin, kQ30Shift - 4);  // < 2^27
   std::uint32_t b = 0;
   if (!likelihood::t_squared(static_cast<std::uint32_t>(across < 0 ? -across : across), c.inv_lateral_q30, &b)) {
     return 0;
   }
-  const std::int64_t along = round_shift(vx * u.cos + vy * u.sin, kQ30Shift);
+  const std::int64_t along = round_shift(std::int64_t{vx} * u.cos + std::int64_t{vy} * u.sin, kQ30Shift);
   const std::int64_t error = c.distance - along;  // |.| < 2^31 + 2^23
   const std::uint64_t magnitude = static_cast<std::uint64_t>(error < 0 ? -error : error);
   std::uint32_t a = 0;
