@@ -16,8 +16,9 @@ namespace turf {
 namespace {
 
 // round(n * sd / 4096): a q12 deviate in sd's units. Every sd fits 31 bits
-// (a distance's below 2^17 in q4, an angle's below 2^30 in binary angle
-// units), so the product is one 32 x 32 multiply.
+// (a landmark distance's at most the read distance, an int32; a wall/line
+// distance's and any angle's below 2^30), so the product is one 32 x 32
+// multiply.
 std::int64_t scaled(q12 n, std::int32_t sd) noexcept { return round_shift(std::int64_t{n} * sd, kQ12Shift); }
 
 // a + round(t (b - a) / 2^32) for t a q32 fraction: a point of a segment.
