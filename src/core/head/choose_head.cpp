@@ -303,7 +303,9 @@ void score_sample(const Pose& p, const HeadView* views, std::int32_t view_count,
     }
     if (view.landmarks) {  // ... plus every landmark in view
       const std::uint32_t octants = head_kernel::octants_near(p.theta + view.bearing_right, p.theta + view.bearing_left);
-      Ray right{0, 0}, left{0, 0};  // the edges' rays, once a landmark passes the octants
+      // The edges' rays, made once a landmark passes the octants; (0, 0) is
+      // "not yet": sincos never gives it.
+      Ray right{0, 0}, left{0, 0};
       for (int l = 0; l < kLandmarkCount; ++l) {
         if (lm_d2[l] < vp.lm_near2 || lm_d2[l] > vp.lm_far2 || (lm_octant[l] & octants) == 0) continue;
         if (right.cos == 0 && right.sin == 0) {

@@ -37,7 +37,7 @@ std::uint32_t spread(std::uint64_t weighted_squares, std::uint64_t dropped_total
 
 Status estimate_pose(const ParticleFilter& filter, PoseEstimate* out) noexcept {
   if (out == nullptr) return Status::invalid_argument;
-  std::uint64_t total = weight_update::weight_sum(filter);
+  const std::uint64_t total = weight_update::weight_sum(filter);
   if (total == 0) return Status::domain_error;
   // The weights are read shifted so that they sum below 2^31 (the filter's
   // own steps keep the sum at most 2^31): each fits an int32 and every
